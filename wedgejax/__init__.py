@@ -1,0 +1,53 @@
+"""wedgejax: collision-free motion planning for two robots on a wedge of circles, in JAX.
+
+The configuration space X = C²(Γ) of two robots on Γ = ∨ₙ S¹ deformation-retracts onto a graph
+N ≃ ∨_b S¹ with b = 3n(n−1) + 1, so TC(X) = 3 for n ≥ 2. The planner retracts P to N, moves to a
+node, follows a fixed route (the paper's zigzag circle for n = 3) and reverses; it is continuous
+on each of three domains U', V', W'. See ``SPEC.md`` of the project for every convention.
+
+Layout (as in the paper): space → retraction → network → planner → domains → analyzer → figures.
+"""
+
+from ._explain import DOMAIN_NAMES, explain
+from ._homology import betti_numbers, topological_complexity
+from ._network import CROSS, DIAGONAL, NODE, ROUTES, Network, Route, network, routes
+from ._planner import (
+    FINAL,
+    FIRST,
+    MAIN,
+    PRELIMINARY,
+    STEP_NAMES,
+    THIRD,
+    Plan,
+    default_route,
+    domain,
+    is_node_point,
+    path_at,
+    plan,
+    plan_paths,
+    sample,
+)
+from ._retract import homotopy, retract
+from ._space import (
+    Config,
+    Status,
+    collides,
+    config_distance,
+    gamma_distance,
+    separation,
+    status,
+    validate,
+    vertex_distance,
+)
+
+__version__ = "0.1.0"
+
+__all__ = [
+    "Config", "Status", "validate", "status", "collides", "separation", "vertex_distance",
+    "gamma_distance", "config_distance",
+    "homotopy", "retract",
+    "Network", "network", "Route", "routes", "ROUTES", "NODE", "CROSS", "DIAGONAL",
+    "betti_numbers", "topological_complexity", "explain", "DOMAIN_NAMES",
+    "Plan", "plan", "sample", "path_at", "plan_paths", "domain", "is_node_point",
+    "default_route", "PRELIMINARY", "FIRST", "MAIN", "THIRD", "FINAL", "STEP_NAMES",
+]

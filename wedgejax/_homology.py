@@ -1,0 +1,188 @@
+"""Homology of the two-robot configuration space of a wedge of circles.
+
+Let Γ be the wedge of ``n`` circles joined at one vertex ``v`` and X = C²(Γ) = Γ×Γ \\ Δ the
+space of ordered pairs of distinct points on Γ. X is homotopy equivalent to a wedge of
+``3n(n-1) + 1`` circles. This module checks that independently: it builds Abrams' discretized
+configuration space D²(G) of a subdivision G of Γ and computes its Betti numbers by exact linear
+algebra. Pure numpy/stdlib.
+"""
+
+from __future__ import annotations
+
+import numbers
+from dataclasses import dataclass
+from functools import cached_property
+
+import numpy as np
+
+__all__ = [
+    "CellComplex",
+    "abrams_complex",
+    "betti_numbers",
+    "graph_betti_number",
+    "tc_of_graph",
+    "topological_complexity",
+]
+
+Vertex = str
+Edge = tuple[Vertex, Vertex]
+GraphCell = Vertex | Edge
+Cell = tuple[GraphCell, GraphCell]
+
+#: The Mersenne prime 2^31 - 1: residues are < 2^31, so a product of two fits in int64.
+PRIME = 2_147_483_647
+
+
+@dataclass(frozen=True, eq=False)
+class CellComplex:
+    """A cube complex of dimension ≤ 2 with its integer boundary matrices.
+
+    ``cells[k]`` lists the k-cells; a cell is a pair ``(c1, c2)`` of closed cells of G (robot A
+    on ``c1``, robot B on ``c2``), each a vertex name such as ``"v"`` or ``"w2.1"`` or an edge
+    ``(u, w)`` oriented from ``u`` to ``w``. ``boundary[k - 1]`` is the matrix of
+    ∂_k: C_k → C_{k-1} (rows indexed by ``cells[k - 1]``, columns by ``cells[k]``).
+    """
+
+    cells: tuple[tuple[Cell, ...], ...]
+    boundary: tuple[np.ndarray, ...]
+
+    @property
+    def euler_characteristic(self) -> int:
+        """χ = Σ_k (-1)^k · #(k-cells)."""
+        return sum((-1) ** k * len(cells_k) for k, cells_k in enumerate(self.cells))
+
+    @cached_property
+    def betti_numbers(self) -> tuple[int, ...]:
+        """b_k = dim C_k - rank ∂_k - rank ∂_{k+1}, with ranks taken modulo :data:`PRIME`."""
+        ranks = [0, *(_rank_mod_p(d) for d in self.boundary), 0]
+        return tuple(len(c) - ranks[k] - ranks[k + 1] for k, c in enumerate(self.cells))
+
+
+def _check_int(name: str, value: object, minimum: int) -> int:
+    if isinstance(value, bool) or not isinstance(value, numbers.Integral):
+        raise ValueError(f"{name} must be an integer, got {value!r}")
+    if value < minimum:
+        raise ValueError(f"{name} must be >= {minimum}, got {value}")
+    return int(value)
+
+
+def _subdivided_wedge(n_circles: int, subdivision: int) -> tuple[list[Vertex], list[Edge]]:
+    """G: loop k is the cycle v - wk.1 - ... - wk.(m-1) - v of ``m = subdivision`` edges."""
+    vertices, edges = ["v"], []
+    for k in range(1, n_circles + 1):
+        loop = ["v", *(f"w{k}.{j}" for j in range(1, subdivision)), "v"]
+        vertices.extend(loop[1:-1])
+        edges.extend(zip(loop[:-1], loop[1:], strict=True))
+    return vertices, edges
+
+
+def _closure(c: GraphCell) -> set[Vertex]:
+    return {c} if isinstance(c, str) else set(c)
+
+
+def _dim(c: GraphCell) -> int:
+    return 0 if isinstance(c, str) else 1
+
+
+def _boundary_chain(c: GraphCell) -> list[tuple[int, Vertex]]:
+    """∂ of a cell of G as (sign, vertex) terms: ∂[u, w] = w - u, ∂(vertex) = 0."""
+    return [] if isinstance(c, str) else [(-1, c[0]), (1, c[1])]
+
+
+def abrams_complex(n_circles: int, subdivision: int = 3) -> CellComplex:
+    """Abrams' discretized configuration space D²(G) of the wedge of ``n_circles`` circles.
+
+    G cuts each circle into ``subdivision = m`` edges. The cells of D²(G) are the ordered pairs
+    (c1, c2) of closed cells of G with disjoint closures, of dimension dim c1 + dim c2, and
+    ∂(c1 × c2) = ∂c1 × c2 + (-1)^{dim c1} c1 × ∂c2 (faces of such cells are again such cells).
+
+    Abrams' theorem makes D²(G) a deformation retract of C²(Γ) when every path between distinct
+    essential vertices has at least 3 edges and every essential cycle at least 3 edges. Here the
+    only essential vertex is v (no path condition) and each cycle has m ≥ 3 edges, so m ≥ 3
+    suffices.
+    """
+    n_circles = _check_int("n_circles", n_circles, 1)
+    subdivision = _check_int("subdivision", subdivision, 3)
+    vertices, edges = _subdivided_wedge(n_circles, subdivision)
+    graph_cells: list[GraphCell] = [*vertices, *edges]
+    cells: list[list[Cell]] = [[], [], []]
+    for c1 in graph_cells:
+        for c2 in graph_cells:
+            if not _closure(c1) & _closure(c2):
+                cells[_dim(c1) + _dim(c2)].append((c1, c2))
+
+    boundary = []
+    for k in (1, 2):
+        row = {cell: i for i, cell in enumerate(cells[k - 1])}
+        d = np.zeros((len(cells[k - 1]), len(cells[k])), dtype=np.int64)
+        for j, (c1, c2) in enumerate(cells[k]):
+            for sign, face in _boundary_chain(c1):
+                d[row[face, c2], j] += sign
+            for sign, face in _boundary_chain(c2):
+                d[row[c1, face], j] += (-1) ** _dim(c1) * sign
+        boundary.append(d)
+    return CellComplex(cells=tuple(map(tuple, cells)), boundary=tuple(boundary))
+
+
+def _rank_mod_p(matrix: np.ndarray, p: int = PRIME) -> int:
+    """Rank over Z/p by Gaussian elimination in int64, reducing mod p after every product.
+
+    For an integer matrix of rational rank r this equals r unless p divides every r×r minor,
+    which is pathological for these small 0/±1 matrices and p ≈ 2^31.
+    """
+    a = np.asarray(matrix, dtype=np.int64) % p
+    rank = 0
+    for col in range(a.shape[1]):
+        pivots = np.flatnonzero(a[rank:, col])
+        if pivots.size == 0:
+            continue
+        pivot = rank + pivots[0]
+        a[[rank, pivot]] = a[[pivot, rank]]
+        a[rank] = a[rank] * pow(int(a[rank, col]), -1, p) % p
+        others = a[:, col].copy()
+        others[rank] = 0
+        a = (a - np.outer(others, a[rank]) % p) % p
+        rank += 1
+        if rank == a.shape[0]:
+            break
+    return rank
+
+
+def betti_numbers(n_circles: int, subdivision: int = 3) -> tuple[int, int, int]:
+    """(b0, b1, b2) of C²(Γ) for the wedge Γ of ``n_circles`` circles, computed from D²(G).
+
+    The expected answer is (1, 3n(n-1) + 1, 0), but nothing here uses that formula.
+    """
+    b0, b1, b2 = abrams_complex(n_circles, subdivision).betti_numbers
+    return b0, b1, b2
+
+
+def graph_betti_number(num_vertices: int, num_edges: int, num_components: int = 1) -> int:
+    """First Betti number b1 = E - V + c of a graph with V vertices, E edges, c components."""
+    v = _check_int("num_vertices", num_vertices, 0)
+    e = _check_int("num_edges", num_edges, 0)
+    c = _check_int("num_components", num_components, 0)
+    if e - v + c < 0:
+        raise ValueError(f"no graph has V={v}, E={e}, c={c}: E - V + c would be negative")
+    return e - v + c
+
+
+def tc_of_graph(b1: int) -> int:
+    """Farber's (non-reduced) topological complexity of a connected graph with Betti number b1.
+
+    TC = 1 for a tree (b1 = 0), 2 for a homotopy circle (b1 = 1), and 3 when b1 ≥ 2.
+    """
+    b1 = _check_int("b1", b1, 0)
+    return min(b1 + 1, 3)
+
+
+def topological_complexity(n_circles: int) -> int:
+    """TC of C²(Γ) for the wedge of ``n_circles`` circles (non-reduced convention).
+
+    C²(Γ) is homotopy equivalent to a connected graph, so its TC is :func:`tc_of_graph` of its
+    first Betti number, which is computed by :func:`betti_numbers`.
+    """
+    b0, b1, _ = betti_numbers(n_circles)
+    if b0 != 1:
+        raise RuntimeError(f"D²(G) should be connected, found b0 = {b0}")
+    return tc_of_graph(b1)

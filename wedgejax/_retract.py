@@ -1,0 +1,82 @@
+"""The deformation retraction H : X × [0, 1] → X onto the network N (SPEC s.2, paper s.4.1).
+
+Each robot keeps its circle and its side of the vertex; both distances to the vertex are scaled
+by one common factor ``(1 − t) + t·λ``:
+
+- different circles (or exactly one robot at v): α = δ(θ_A), β = δ(θ_B), λ = ½ / max(α, β);
+- same circle, both off v: α, β are the distances to v along the arc that contains v,
+  λ = ½ / (α + β), so that r(P) = H_1(P) is antipodal.
+
+The formulas agree where exactly one robot is at v, so H is continuous on X. ``retract`` snaps
+the end state exactly onto N (the farther robot to θ = ½, the antipode as θ_A ± ½).
+"""
+
+from __future__ import annotations
+
+import jax.numpy as jnp
+
+from ._space import Config, vertex_distance
+from ._types import Array, Bool, Float
+
+__all__ = ["homotopy", "retract", "same_circle"]
+
+
+def same_circle(cfg: Config) -> Bool[Array, "*batch"]:
+    """True where both robots are on one circle and neither is at the vertex."""
+    angle = cfg.angle
+    return (cfg.circle[..., 0] == cfg.circle[..., 1]) & (angle[..., 0] > 0) & (angle[..., 1] > 0)
+
+
+def _arms(cfg: Config) -> tuple[Array, Array, Array, Array, Array]:
+    """(α, β, λ, a_first, b_first): distances to v, scale factor, and which side each robot is on.
+
+    ``a_first`` is True when robot A's distance is measured from θ = 0 upwards (θ_A = α), False
+    when from θ = 1 downwards (θ_A = 1 − α); likewise ``b_first``.
+    """
+    ta, tb = cfg.angle[..., 0], cfg.angle[..., 1]
+    same = same_circle(cfg)
+    a_below = ta < tb
+    # Same circle: the arc containing v; A is on its θ-low side iff θ_A < θ_B.
+    alpha_same = jnp.where(a_below, ta, 1.0 - ta)
+    beta_same = jnp.where(a_below, 1.0 - tb, tb)
+    alpha_diff, beta_diff = vertex_distance(ta), vertex_distance(tb)
+    alpha = jnp.where(same, alpha_same, alpha_diff)
+    beta = jnp.where(same, beta_same, beta_diff)
+    denom = jnp.where(same, alpha + beta, jnp.maximum(alpha, beta))
+    # Valid configurations have denom > 0; the double-where keeps gradients finite otherwise.
+    safe = denom > 0
+    lam = jnp.where(safe, 0.5 / jnp.where(safe, denom, 1.0), 1.0)
+    a_first = jnp.where(same, a_below, ta <= 0.5)
+    b_first = jnp.where(same, ~a_below, tb <= 0.5)
+    return alpha, beta, lam, a_first, b_first
+
+
+def homotopy(cfg: Config, t: Float[Array, "*batch"] | float) -> Config:
+    """H_t(P): scale both distances to the vertex by ``(1 − t) + t·λ``; H_0 = id, H_1 = r.
+
+    ``t`` broadcasts against the batch shape of ``cfg``. Pure and traceable (no validation).
+    """
+    alpha, beta, lam, a_first, b_first = _arms(cfg)
+    scale = (1.0 - t) + t * lam
+    a, b = alpha * scale, beta * scale
+    ta = jnp.where(a_first, a, 1.0 - a)
+    tb = jnp.where(b_first, b, 1.0 - b)
+    angle = jnp.stack(jnp.broadcast_arrays(ta, tb), axis=-1).astype(cfg.angle.dtype)
+    circle = jnp.broadcast_to(cfg.circle, angle.shape)
+    return Config(circle=circle, angle=jnp.mod(angle, 1.0))
+
+
+def retract(cfg: Config) -> Config:
+    """r(P) = H_1(P) ∈ N, snapped exactly onto N (SPEC s.2 "Numerics")."""
+    alpha, beta, lam, a_first, b_first = _arms(cfg)
+    same = same_circle(cfg)
+    a, b = alpha * lam, beta * lam
+    # Different circles: the farther robot sits exactly at its pole.
+    a = jnp.where(~same & (alpha >= beta), 0.5, a)
+    b = jnp.where(~same & (beta >= alpha), 0.5, b)
+    ta = jnp.where(a_first, a, 1.0 - a)
+    tb = jnp.where(b_first, b, 1.0 - b)
+    # Same circle: B exactly antipodal to A, on B's own side.
+    tb = jnp.where(same, jnp.where(b_first, ta - 0.5, ta + 0.5), tb)
+    angle = jnp.stack([ta, tb], axis=-1).astype(cfg.angle.dtype)
+    return Config(circle=cfg.circle, angle=jnp.mod(angle, 1.0))

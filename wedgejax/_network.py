@@ -177,7 +177,7 @@ class Network:
         return None
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def network(n_circles: int) -> Network:
     """Build N for the wedge of ``n_circles`` ≥ 1 circles (cached)."""
     n = int(n_circles)
@@ -272,7 +272,7 @@ def _dijkstra(net: Network, source: int, ccw_only: bool) -> dict[int, tuple[floa
     return best
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def routes(n_circles: int, policy: str = "zigzag") -> Route:
     """The route table of ``policy`` for the wedge of ``n_circles`` circles (cached)."""
     if policy not in ROUTES:

@@ -51,32 +51,49 @@ def _arms(cfg: Config) -> tuple[Array, Array, Array, Array, Array]:
     return alpha, beta, lam, a_first, b_first
 
 
+def _below_one(dtype) -> float:
+    """The largest float of ``dtype`` below 1."""
+    return float(1.0 - jnp.finfo(dtype).epsneg)
+
+
+def _side(dist, first, dtype):
+    """θ from a distance to v and a side; a robot off v never rounds onto v from above."""
+    return jnp.where(first, dist, jnp.minimum(1.0 - dist, _below_one(dtype)))
+
+
 def homotopy(cfg: Config, t: Float[Array, "*batch"] | float) -> Config:
     """H_t(P): scale both distances to the vertex by ``(1 − t) + t·λ``; H_0 = id, H_1 = r.
 
     ``t`` broadcasts against the batch shape of ``cfg``. Pure and traceable (no validation).
     """
+    dtype = cfg.angle.dtype
     alpha, beta, lam, a_first, b_first = _arms(cfg)
     scale = (1.0 - t) + t * lam
-    a, b = alpha * scale, beta * scale
-    ta = jnp.where(a_first, a, 1.0 - a)
-    tb = jnp.where(b_first, b, 1.0 - b)
-    angle = jnp.stack(jnp.broadcast_arrays(ta, tb), axis=-1).astype(cfg.angle.dtype)
+    ta = _side(alpha * scale, a_first, dtype)
+    tb = _side(beta * scale, b_first, dtype)
+    angle = jnp.stack(jnp.broadcast_arrays(ta, tb), axis=-1).astype(dtype)
     circle = jnp.broadcast_to(cfg.circle, angle.shape)
-    return Config(circle=circle, angle=jnp.mod(angle, 1.0))
+    return Config(circle=circle, angle=angle)
 
 
 def retract(cfg: Config) -> Config:
-    """r(P) = H_1(P) ∈ N, snapped exactly onto N (SPEC s.2 "Numerics")."""
+    """r(P) = H_1(P) ∈ N, snapped exactly onto N (SPEC s.2 "Numerics").
+
+    Different circles: the farther robot exactly at θ = ½. Same circle: B exactly at θ_A ± ½,
+    unless rounding would put it on v (within an ulp of a j-point preimage), where it keeps its
+    own scaled distance. Angles stay in [0, 1) and a robot off v stays off v.
+    """
+    dtype = cfg.angle.dtype
     alpha, beta, lam, a_first, b_first = _arms(cfg)
     same = same_circle(cfg)
     a, b = alpha * lam, beta * lam
     # Different circles: the farther robot sits exactly at its pole.
     a = jnp.where(~same & (alpha >= beta), 0.5, a)
     b = jnp.where(~same & (beta >= alpha), 0.5, b)
-    ta = jnp.where(a_first, a, 1.0 - a)
-    tb = jnp.where(b_first, b, 1.0 - b)
+    ta, tb = _side(a, a_first, dtype), _side(b, b_first, dtype)
     # Same circle: B exactly antipodal to A, on B's own side.
-    tb = jnp.where(same, jnp.where(b_first, ta - 0.5, ta + 0.5), tb)
-    angle = jnp.stack([ta, tb], axis=-1).astype(cfg.angle.dtype)
-    return Config(circle=cfg.circle, angle=jnp.mod(angle, 1.0))
+    antipode = jnp.where(b_first, ta - 0.5, ta + 0.5)
+    snap = same & (antipode > 0) & (antipode < 1)
+    tb = jnp.where(snap, antipode, tb)
+    angle = jnp.stack([ta, tb], axis=-1).astype(dtype)
+    return Config(circle=cfg.circle, angle=angle)

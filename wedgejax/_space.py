@@ -25,6 +25,7 @@ __all__ = [
     "config_distance",
     "collides",
     "separation",
+    "linear_min_separation",
     "status",
     "validate",
 ]
@@ -40,6 +41,8 @@ class Config:
         angle: float ``(*batch, 2)``, angle θ ∈ [0, 1) of robots A and B.
 
     Build one from array-likes with :meth:`Config.of`, or from text with :meth:`Config.parse`.
+    Subnormal angles (below ~1e-38 in float32) are flushed to zero by XLA on CPU: they count as
+    the vertex.
     """
 
     circle: Circles
@@ -113,6 +116,27 @@ def separation(cfg: Config) -> Scalar:
     """Geodesic distance between robot A and robot B (0 exactly at a collision)."""
     return gamma_distance(cfg.circle[..., 0], cfg.angle[..., 0],
                           cfg.circle[..., 1], cfg.angle[..., 1])
+
+
+def linear_min_separation(circle: Circles, start: Angles, end: Angles) -> Scalar:
+    """Exact minimum separation of A and B while each moves linearly in θ on its circle.
+
+    Each robot goes from ``start`` to ``end`` (angles in [0, 1], not crossing v inside the move;
+    θ = 1 is v reached from above), both at proportional speed. On different circles the
+    separation δ(θ_A) + δ(θ_B) is concave along the move, so its minimum is at an end. On one
+    circle it is the distance of the linear function θ_A − θ_B to the integers, which vanishes
+    iff that function crosses an integer and is otherwise smallest at an end.
+    """
+    ends = jnp.minimum(
+        gamma_distance(circle[..., 0], start[..., 0], circle[..., 1], start[..., 1]),
+        gamma_distance(circle[..., 0], end[..., 0], circle[..., 1], end[..., 1]),
+    )
+    # An integer inside [min, max] of θ_A − θ_B (a collision at an end is in ``ends``).
+    d0 = start[..., 0] - start[..., 1]
+    d1 = end[..., 0] - end[..., 1]
+    crosses = jnp.floor(jnp.minimum(d0, d1)) < jnp.floor(jnp.maximum(d0, d1))
+    same = circle[..., 0] == circle[..., 1]
+    return jnp.where(same & crosses, 0.0, ends)
 
 
 def collides(cfg: Config) -> Array:

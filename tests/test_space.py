@@ -1,0 +1,119 @@
+"""The physical space Γ, distances, collisions and validation (SPEC s.1)."""
+
+from __future__ import annotations
+
+import jax
+import jax.numpy as jnp
+import numpy as np
+import pytest
+from hypothesis import given
+from hypothesis import strategies as st
+from strategies import angles
+
+import wedgejax as wj
+
+
+def test_config_is_a_pytree_and_parses():
+    cfg = wj.Config.parse("A=1:0.20,B=2:0.70")
+    np.testing.assert_array_equal(cfg.circle, [0, 1])
+    np.testing.assert_allclose(cfg.angle, [0.2, 0.7])
+    leaves = jax.tree_util.tree_leaves(cfg)
+    assert len(leaves) == 2 and cfg.circle.dtype == jnp.int32
+    doubled = jax.tree_util.tree_map(lambda x: x * 2, cfg)
+    np.testing.assert_allclose(doubled.angle, [0.4, 1.4])
+    assert str(cfg) == "A=1:0.2,B=2:0.7"
+
+
+@pytest.mark.parametrize("text", ["A=1:0.2", "A=x:0.2,B=1:0.3", "A=1:abc,B=2:0.3", ""])
+def test_parse_rejects_bad_text(text):
+    with pytest.raises(ValueError, match="parse|number"):
+        wj.Config.parse(text)
+
+
+def test_vertex_and_gamma_distance():
+    assert float(wj.vertex_distance(0.3)) == pytest.approx(0.3)
+    assert float(wj.vertex_distance(0.8)) == pytest.approx(0.2)
+    # Same circle: the shorter way round; different circles: through v.
+    assert float(wj.gamma_distance(0, 0.1, 0, 0.9)) == pytest.approx(0.2)
+    assert float(wj.gamma_distance(0, 0.1, 1, 0.9)) == pytest.approx(0.2)
+    assert float(wj.gamma_distance(0, 0.3, 1, 0.4)) == pytest.approx(0.7)
+
+
+@given(angles(), angles(), st.integers(0, 2), st.integers(0, 2))
+def test_gamma_distance_at_vertex_ignores_circle_label(t, _, c1, c2):
+    # The vertex belongs to every circle: its distance to a point does not depend on its label.
+    d1 = float(wj.gamma_distance(c1, 0.0, c2, t))
+    d2 = float(wj.gamma_distance(c2, 0.0, c2, t))
+    assert d1 == pytest.approx(d2, abs=1e-7)
+    assert d1 == pytest.approx(min(t, 1 - t), abs=1e-7)
+
+
+@given(angles(), angles(), angles(), st.integers(0, 2), st.integers(0, 2), st.integers(0, 2))
+def test_gamma_distance_is_a_metric(t1, t2, t3, c1, c2, c3):
+    d = lambda a, b, c, e: float(wj.gamma_distance(a, b, c, e))  # noqa: E731
+    assert d(c1, t1, c2, t2) == pytest.approx(d(c2, t2, c1, t1), abs=1e-7)
+    assert d(c1, t1, c3, t3) <= d(c1, t1, c2, t2) + d(c2, t2, c3, t3) + 1e-6
+    assert d(c1, t1, c1, t1) == 0
+
+
+def test_collision_detection():
+    cfg = wj.Config.of([[0, 0], [0, 1], [2, 1], [0, 0]], [[0.3, 0.3], [0.0, 0.0], [0.0, 0.2],
+                                                         [0.3, 0.3 + 1e-6]])
+    np.testing.assert_array_equal(wj.collides(cfg), [True, True, False, False])
+
+
+@pytest.mark.parametrize(
+    ("circle", "angle", "code", "message"),
+    [
+        ([0, 1], [0.2, float("nan")], wj.Status.NAN, "angle is NaN"),
+        ([0, 1], [0.2, float("inf")], wj.Status.NAN, "angle is NaN or infinite"),
+        ([0, 1], [0.2, 1.0], wj.Status.ANGLE_RANGE, r"angle outside \[0, 1\)"),
+        ([0, 1], [-0.1, 0.3], wj.Status.ANGLE_RANGE, r"angle outside \[0, 1\)"),
+        ([0, 3], [0.2, 0.3], wj.Status.CIRCLE_RANGE, "circle index out of range"),
+        ([-1, 0], [0.2, 0.3], wj.Status.CIRCLE_RANGE, "circle index out of range"),
+        ([1, 1], [0.4, 0.4], wj.Status.COLLISION, "collision"),
+        ([0, 2], [0.0, 0.0], wj.Status.COLLISION, "collision"),
+    ],
+)
+def test_status_and_validate_name_the_reason_and_index(circle, angle, code, message):
+    good = ([0, 1], [0.1, 0.2])
+    cfg = wj.Config.of([good[0], good[0], circle], [good[1], good[1], angle])
+    np.testing.assert_array_equal(wj.status(cfg), [0, 0, code])
+    with pytest.raises(ValueError, match=rf"cfg\[2\]: {message}"):
+        wj.validate(cfg)
+    with pytest.raises(ValueError, match=message):       # unbatched: no index
+        wj.validate(wj.Config.of(circle, angle))
+
+
+def test_validate_checks_container_dtype_and_shape():
+    with pytest.raises(TypeError, match="Config"):
+        wj.validate((0, 1))
+    with pytest.raises(ValueError, match="integer dtype"):
+        wj.validate(wj.Config(jnp.array([0.0, 1.0]), jnp.array([0.1, 0.2])))
+    with pytest.raises(ValueError, match="floating dtype"):
+        wj.validate(wj.Config(jnp.array([0, 1]), jnp.array([0, 1])))
+    with pytest.raises(ValueError, match="shape"):
+        wj.validate(wj.Config.of([0, 1, 2], [0.1, 0.2, 0.3]))
+    with pytest.raises(ValueError, match="shape"):
+        wj.validate(wj.Config(jnp.array([[0, 1]]), jnp.array([0.1, 0.2])))
+    valid = wj.Config.of([[0, 1]] * 4, [[0.1, 0.2]] * 4)
+    assert wj.validate(valid) is valid
+
+
+def test_status_is_traceable():
+    cfg = wj.Config.of([[0, 1], [1, 1]], [[0.1, 0.2], [0.3, 0.3]])
+    np.testing.assert_array_equal(jax.jit(wj.status)(cfg), [0, wj.Status.COLLISION])
+
+
+@given(angles(), angles(), angles(), angles(), st.integers(0, 2), st.integers(0, 2))
+def test_linear_min_separation_is_exact(a0, a1, b0, b1, ca, cb):
+    # Compare with dense sampling of the linear motion (the exact value is a lower bound and
+    # the sampled minimum approaches it).
+    circle = jnp.array([ca, cb])
+    start, end = jnp.array([a0, b0]), jnp.array([a1, b1])
+    exact = float(wj.linear_min_separation(circle, start, end))
+    s = jnp.linspace(0, 1, 20001)[:, None]
+    path = start + s * (end - start)
+    sampled = wj.gamma_distance(ca, path[:, 0], cb, path[:, 1])
+    assert exact <= float(sampled.min()) + 1e-6
+    assert float(sampled.min()) <= exact + 2 * float(jnp.abs(end - start).max()) / 20000 + 1e-6

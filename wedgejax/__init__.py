@@ -34,6 +34,7 @@ from ._space import (
     collides,
     config_distance,
     gamma_distance,
+    linear_min_separation,
     separation,
     status,
     validate,
@@ -44,7 +45,7 @@ __version__ = "0.1.0"
 
 __all__ = [
     "Config", "Status", "validate", "status", "collides", "separation", "vertex_distance",
-    "gamma_distance", "config_distance",
+    "gamma_distance", "config_distance", "linear_min_separation",
     "homotopy", "retract",
     "Network", "network", "Route", "routes", "ROUTES", "NODE", "CROSS", "DIAGONAL",
     "betti_numbers", "topological_complexity", "explain", "DOMAIN_NAMES",

@@ -28,6 +28,7 @@ from ._planner import (
     sample,
 )
 from ._retract import homotopy, retract
+from .render import FIGURES, render_figures
 from ._space import (
     Config,
     Status,
@@ -47,6 +48,7 @@ __all__ = [
     "Config", "Status", "validate", "status", "collides", "separation", "vertex_distance",
     "gamma_distance", "config_distance", "linear_min_separation",
     "homotopy", "retract",
+    "render_figures", "FIGURES",
     "Network", "network", "Route", "routes", "ROUTES", "NODE", "CROSS", "DIAGONAL",
     "betti_numbers", "topological_complexity", "explain", "DOMAIN_NAMES",
     "Plan", "plan", "sample", "path_at", "plan_paths", "domain", "is_node_point",

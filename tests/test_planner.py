@@ -55,7 +55,7 @@ def test_the_readme_example_step_by_step():
 def test_domains():
     generic = wj.Config.parse("A=1:0.20,B=2:0.70")
     at_v = wj.Config.parse("A=1:0.00,B=2:0.70")           # one robot at v: j-point preimage
-    cross_center = wj.Config.parse("A=1:0.30,B=3:0.70")   # α = β = 0.3
+    cross_center = wj.Config.parse("A=1:0.25,B=3:0.75")   # α = β = 0.25
     same_circle = wj.Config.parse("A=2:0.30,B=2:0.70")    # never a node point
     assert bool(wj.is_node_point(at_v)) and bool(wj.is_node_point(cross_center))
     assert not bool(wj.is_node_point(generic)) and not bool(wj.is_node_point(same_circle))

@@ -8,6 +8,16 @@ on each of three domains U', V', W'. See ``SPEC.md`` of the project for every co
 Layout (as in the paper): space → retraction → network → planner → domains → analyzer → figures.
 """
 
+from ._analyze import (
+    AnalysisResult,
+    Directions,
+    analyze_pairs,
+    jump,
+    make_directions,
+    run_analysis,
+    scaling,
+    summarize,
+)
 from ._explain import DOMAIN_NAMES, explain
 from ._homology import betti_numbers, topological_complexity
 from ._network import CROSS, DIAGONAL, NODE, ROUTES, Network, Route, network, routes
@@ -28,6 +38,7 @@ from ._planner import (
     sample,
 )
 from ._retract import homotopy, retract
+from ._sampling import random_pairs, slice_grid, targeted_pairs
 from .render import FIGURES, render_figures
 from ._space import (
     Config,
@@ -49,6 +60,8 @@ __all__ = [
     "gamma_distance", "config_distance", "linear_min_separation",
     "homotopy", "retract",
     "render_figures", "FIGURES",
+    "jump", "analyze_pairs", "AnalysisResult", "Directions", "make_directions", "run_analysis",
+    "scaling", "summarize", "slice_grid", "random_pairs", "targeted_pairs",
     "Network", "network", "Route", "routes", "ROUTES", "NODE", "CROSS", "DIAGONAL",
     "betti_numbers", "topological_complexity", "explain", "DOMAIN_NAMES",
     "Plan", "plan", "sample", "path_at", "plan_paths", "domain", "is_node_point",

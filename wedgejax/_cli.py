@@ -11,18 +11,20 @@ __all__ = ["main"]
 def _plan(args: argparse.Namespace) -> int:
     import jax
 
-    jax.config.update("jax_enable_x64", True)   # exact decimal angles in the printout
     from . import _explain
     from ._planner import domain, plan
     from ._space import Config
 
-    start, goal = Config.parse(args.start), Config.parse(args.goal)
-    p = plan(start, goal, n_circles=args.circles, route=args.route)
-    d = int(domain(start, goal, n_circles=args.circles))
+    with jax.enable_x64(True):                  # exact decimal angles in the printout
+        start, goal = Config.parse(args.start), Config.parse(args.goal)
+        p = plan(start, goal, n_circles=args.circles, route=args.route)
+        d = int(domain(start, goal, n_circles=args.circles))
+        lines = _explain.explain(p)
+        length = float(p.length)
     name = _explain.DOMAIN_NAMES[d] if args.circles > 1 else ("non-antipodal", "antipodal")[d]
     print(f"P_i = {start}   P_f = {goal}   (circles numbered 1 … {args.circles})")
-    print(f"domain: {name}   path length: {float(p.length):.6g}")
-    for k, line in enumerate(_explain.explain(p)):
+    print(f"domain: {name}   path length: {length:.6g}")
+    for k, line in enumerate(lines):
         print(f"  {k}. {line}" if k else f"  {line}")
     return 0
 
@@ -30,8 +32,14 @@ def _plan(args: argparse.Namespace) -> int:
 def _analyze(args: argparse.Namespace) -> int:
     from ._analyze import run_analysis
 
-    run_analysis(out=args.out, resolution=args.resolution, pairs=args.pairs, seed=args.seed,
-                 n_circles=args.circles)
+    summary = run_analysis(out=args.out, resolution=args.resolution, pairs=args.pairs,
+                           seed=args.seed, n_circles=args.circles)
+    print(f"{summary['samples']:,} pairs analyzed, {summary['discontinuous']:,} discontinuous; "
+          f"precision {summary['precision']:.4f}, recall {summary['recall']:.4f} against the "
+          "predicted set (exactly one robot at v)")
+    print(f"largest jump/δ at cross-center node points {summary['removable_max_ratio']:.3g}; "
+          + ", ".join(f"inside {d}' {summary[d]:.3g}" for d in "UVW" if d in summary))
+    print(f"maps and summary.json written to {args.out}")
     return 0
 
 

@@ -1,0 +1,374 @@
+"""The continuity analyzer: it must find SPEC s.5's instability set from the code alone.
+
+All analyses share one chunk size and K, so the kernels compile once per variant.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+import textwrap
+
+import jax
+import jax.numpy as jnp
+import numpy as np
+import pytest
+from hypothesis import given
+from hypothesis import strategies as st
+
+from wedgejax._analyze import (
+    AXIS_CIRCLES,
+    CROSS_CENTER,
+    DELTAS,
+    GENERIC,
+    JPOINT,
+    AnalysisResult,
+    Directions,
+    _move,
+    analyze_pairs,
+    jump,
+    run_analysis,
+    summarize,
+)
+from wedgejax._planner import domain, is_node_point, plan_paths
+from wedgejax._sampling import (
+    GENERIC_GOAL,
+    STEEP_RANGE,
+    random_pairs,
+    slice_grid,
+    targeted_pairs,
+)
+from wedgejax._space import Config, collides, config_distance, status, vertex_distance
+
+CHUNK = 64
+NUM = 96            # pairs per sampler call: one shape, so each sampler compiles once
+GOAL = "A=3:0.6,B=1:0.2"          # generic: different circles, α = 0.4 ≠ β = 0.2
+
+
+def stack(texts: list[str]) -> Config:
+    cfgs = [Config.parse(t) for t in texts]
+    return Config.of(np.stack([c.circle for c in cfgs]), np.stack([c.angle for c in cfgs]))
+
+
+def analyze(start, goal, **kw) -> AnalysisResult:
+    return analyze_pairs(start, goal, chunk_size=CHUNK, progress=False, **kw)
+
+
+KNOWN = {
+    # name: (P_i, P_f, discontinuous?)
+    "A at v": ("A=1:0,B=2:0.3", GOAL, True),
+    "B at v": ("A=2:0.7,B=1:0", GOAL, True),
+    "P_f has A at v": (GOAL, "A=1:0,B=2:0.3", True),
+    "same circle, A at v": ("A=2:0,B=2:0.6", GOAL, True),
+    "generic": ("A=1:0.2,B=2:0.7", "A=3:0.4,B=3:0.9", False),
+    "same circle": ("A=2:0.1,B=2:0.6", GOAL, False),
+    "cross center α = β": ("A=1:0.3,B=2:0.3", GOAL, False),
+    "cross center, sides apart": ("A=1:0.3,B=2:0.7", GOAL, False),
+    "near (v, v)": ("A=1:0.001,B=2:0.002", GOAL, False),
+    "near (v, v), one circle": ("A=1:0.001,B=1:0.998", GOAL, False),
+    "near a collision": ("A=2:0.41,B=2:0.41005", GOAL, False),
+}
+
+
+@pytest.fixture(scope="module")
+def known() -> AnalysisResult:
+    start = stack([a for a, _, _ in KNOWN.values()])
+    goal = stack([b for _, b, _ in KNOWN.values()])
+    return analyze(start, goal)
+
+
+@pytest.mark.parametrize("name", list(KNOWN))
+def test_known_pairs(known: AnalysisResult, name: str) -> None:
+    i = list(KNOWN).index(name)
+    expected = KNOWN[name][2]
+    assert bool(known.discontinuous[i]) == expected, (name, known.jump[i])
+    assert bool(known.predicted[i]) == expected
+    assert np.all(known.directions[i] > 0)
+    if expected:                               # a jump that does not shrink with δ
+        assert known.jump[i, -1] > 0.1
+    else:                                      # shrinks like δ
+        assert known.jump[i, -1] < 0.5 * known.jump[i, 0] or known.jump[i, -1] < 10 * DELTAS[-1]
+
+
+def test_near_vertex_is_steep_but_continuous(known: AnalysisResult) -> None:
+    """Near (v, v) one threshold on J fails: J is large, yet it shrinks linearly with δ."""
+    i = list(KNOWN).index("near (v, v)")
+    j = list(KNOWN).index("generic")
+    assert known.jump[i, -1] > 50 * known.jump[j, -1]
+    assert known.jump[i, -1] / DELTAS[-1] > 100
+    assert not known.discontinuous[i]
+
+
+def test_robot_at_vertex_onto_each_circle() -> None:
+    """Moving the robot at v onto each circle on either side: all but two directions jump.
+
+    P_i = (A at v, B on circle 2): r(P_i) = JB(2). The path continues only where A enters
+    circle 3 on its first half (the zigzag's move out of JB(2), SPEC s.4) or circle 2 on its
+    second half (then A, B are on one circle and the first step brings A back to v: JB(2)).
+    """
+    start, goal = Config.parse("A=1:0,B=2:0.3"), Config.parse(GOAL)
+    jumps = {}
+    for c in range(3):
+        for sign in (1.0, -1.0):
+            step = jnp.zeros((1, 2, 2)).at[0, 0, 0].set(sign)
+            dirs = Directions(step=step, circle=jnp.full((1, 2, 2), c, jnp.int32))
+            jumps[c, sign] = float(jump(start, goal, DELTAS[-1], dirs, chunk_size=CHUNK))
+    continuing = {(2, 1.0), (1, -1.0)}
+    assert {d for d, j in jumps.items() if j < 10 * DELTAS[-1]} == continuing, jumps
+    assert min(j for d, j in jumps.items() if d not in continuing) > 0.1
+
+
+def test_jump_broadcasts(known: AnalysisResult) -> None:
+    start, goal = stack(["A=1:0.2,B=2:0.7", "A=1:0,B=2:0.3"]), Config.parse(GOAL)
+    jumps = jump(start, goal, DELTAS, chunk_size=CHUNK)
+    assert jumps.shape == (2, len(DELTAS))
+    assert float(jumps[1, -1]) > 0.1 > 10 * float(jumps[0, -1])
+
+
+# -- samplers ------------------------------------------------------------------------------------
+
+def test_slice_grid_samples_vertex_lines_and_skips_collisions() -> None:
+    r, n = 8, 3
+    start, goal, valid = slice_grid(Config.parse(GENERIC_GOAL), r, n)
+    assert start.shape == (n * r * n * r,)
+    angle = np.asarray(start.angle).reshape(n * r, n * r, 2)
+    circle = np.asarray(start.circle).reshape(n * r, n * r, 2)
+    np.testing.assert_array_equal(angle[3, :, 0], np.tile(np.arange(r) / r, n))   # x = θ_A
+    np.testing.assert_array_equal(circle[3, :, 0], np.repeat(np.arange(n), r))
+    np.testing.assert_array_equal(angle[:, 5, 1], np.tile(np.arange(r) / r, n))   # y = θ_B
+    assert np.sum(angle == 0) == 2 * (n * r) ** 2 / r                           # θ = 0 lines
+    np.testing.assert_array_equal(valid, ~np.asarray(collides(start)))
+    assert (~valid).sum() == n * r + n * n - n        # diagonals of (i, i) + other corners
+    assert np.all(np.asarray(goal.angle) == np.asarray(Config.parse(GENERIC_GOAL).angle))
+
+
+def test_random_pairs_are_valid_and_index_deterministic() -> None:
+    s, g = random_pairs(NUM, 7)
+    assert np.all(np.asarray(status(s)) == 0) and np.all(np.asarray(status(g)) == 0)
+    tail_s, tail_g = random_pairs(NUM, 7, index_offset=32)
+    np.testing.assert_array_equal(np.asarray(s.angle)[32:], np.asarray(tail_s.angle)[:-32])
+    np.testing.assert_array_equal(np.asarray(g.circle)[32:], np.asarray(tail_g.circle)[:-32])
+    other, _ = random_pairs(NUM, 8)
+    assert not np.array_equal(np.asarray(s.angle), np.asarray(other.angle))
+
+
+def test_targeted_kinds() -> None:
+    key = jax.random.PRNGKey(3)
+    for kind in ("vertex", "cross", "steep", "U", "V", "W"):
+        s, g = targeted_pairs(kind, NUM, key)
+        assert np.all(np.asarray(status(s)) == 0) and np.all(np.asarray(status(g)) == 0), kind
+        ends = [np.asarray(c.angle) for c in (s, g)]
+        node = np.stack([np.asarray(is_node_point(c)) for c in (s, g)], -1)
+        at_v = np.stack([np.sum(e == 0, -1) == 1 for e in ends], -1)
+        d = np.asarray(domain(s, g))
+        if kind == "vertex":
+            assert np.all(np.sum(at_v, -1) >= 1)
+        elif kind == "cross":
+            assert np.all(np.sum(node & ~at_v, -1) >= 1)
+            e = np.where(node[:, :1] & ~at_v[:, :1], ends[0], ends[1])
+            np.testing.assert_array_equal(np.minimum(e, 1 - e)[:, 0], np.minimum(e, 1 - e)[:, 1])
+        elif kind == "steep":
+            dist = np.minimum(ends[0], 1 - ends[0]), np.minimum(ends[1], 1 - ends[1])
+            near = [np.all((x >= STEEP_RANGE[0] * 0.999) & (x <= STEEP_RANGE[1] * 1.001), -1)
+                    for x in dist]
+            assert np.all(near[0] | near[1])
+        else:
+            assert np.all(d == "UVW".index(kind)), kind
+
+
+# -- perturbations -------------------------------------------------------------------------------
+
+_move_jit = jax.jit(_move, static_argnames=("restricted", "q"))
+
+
+@given(circles=st.tuples(st.integers(0, 2), st.integers(0, 2)),
+       angles=st.tuples(st.floats(0, 1, exclude_max=True, width=32, allow_subnormal=False),
+                        st.floats(0, 1, exclude_max=True, width=32, allow_subnormal=False)),
+       step=st.tuples(st.floats(-1, 1, width=32), st.floats(-1, 1, width=32)),
+       land=st.tuples(st.integers(0, 2), st.integers(0, 2)),
+       delta=st.sampled_from([1e-2, 1e-3, 1e-4]))
+def test_move_is_a_motion_of_length_delta(circles, angles, step, land, delta) -> None:
+    """A perturbed configuration lies at distance δ·max|u| in X, angles in [0, 1)."""
+    cfg = Config.of(circles, angles)
+    moved, leaves, _ = _move_jit(cfg, jnp.asarray(step, jnp.float32),
+                                 jnp.asarray(land, jnp.int32), jnp.asarray(delta, jnp.float32),
+                                 jnp.asarray(GENERIC), restricted=False, q=1e-7)
+    a = np.asarray(moved.angle)
+    assert np.all((a >= 0) & (a < 1))
+    dist = float(config_distance(cfg, moved))
+    assert abs(dist - delta * max(abs(step[0]), abs(step[1]))) < 2e-6
+    # A robot keeps its circle unless it leaves, reaches or crosses v.
+    same = np.asarray(moved.circle) == np.asarray(cfg.circle)
+    assert np.all(same | np.asarray(leaves))
+
+
+def test_restricted_moves_keep_node_points() -> None:
+    """Restricted: a j-point keeps its robot at v, a cross-center preimage keeps α = β."""
+    s, g = targeted_pairs("W", NUM, 11)
+    r = analyze(s, g, restricted=True)
+    assert set(np.unique(r.kind)) <= {JPOINT, CROSS_CENTER}
+    d = 4 * AXIS_CIRCLES * 2 + 4
+    # Away from v every restricted direction stays in W' (all D directions count).
+    angles = np.stack([np.asarray(s.angle), np.asarray(g.angle)], 1)       # (N, 2, 2)
+    dist = np.minimum(angles, 1 - angles)
+    far = np.all((angles == 0) | (dist > 2 * DELTAS[0]), axis=(1, 2))
+    assert far.sum() > NUM // 2
+    assert np.mean(np.all(r.directions[far] == d, -1)) > 0.98
+    np.testing.assert_array_equal(r.domain, 2)
+    assert not r.discontinuous.any()
+
+
+@pytest.mark.parametrize("kind", ["U", "V", "W"])
+def test_restricted_jumps_shrink_linearly(kind: str) -> None:
+    """On each of U', V', W' the jump scales like δ (SPEC s.5): bounded J/δ at every δ."""
+    s, g = targeted_pairs(kind, NUM, 5)
+    r = analyze(s, g, restricted=True)
+    assert r.valid.all()
+    ok = np.all(r.directions > 0, -1)
+    assert ok.mean() > 0.95
+    ratio = r.ratio[ok]
+    assert np.all(np.isfinite(ratio))
+    assert ratio[:, -1].max() < 1e3
+    # The scaling exponent log(J(δ1)/J(δ2)) / log(δ1/δ2) is 1 (Lipschitz), never 0 (a jump).
+    exponent = np.log(r.jump[ok, 0] / r.jump[ok, 1]) / np.log(DELTAS[0] / DELTAS[1])
+    assert np.median(exponent) > 0.95 and exponent.min() > 0.5
+    assert not r.discontinuous.any()
+
+
+def test_generic_perturbations_of_node_points_do_jump() -> None:
+    """The same V' pairs perturbed freely: their j-point preimages are discontinuities."""
+    s, g = targeted_pairs("V", NUM, 5)
+    r = analyze(s, g)
+    jpoint = np.any(r.kind == JPOINT, -1)
+    np.testing.assert_array_equal(r.discontinuous, jpoint)
+
+
+# -- a broken planner is caught -----------------------------------------------------------------
+
+def _snapping_planner(start: Config, goal: Config) -> Config:
+    """A wrong planner: robots within 1/8 of v are first snapped onto v, then planned."""
+
+    def snap(c: Config) -> Config:
+        return Config(c.circle, jnp.where(vertex_distance(c.angle) < 0.125, 0.0, c.angle))
+
+    return plan_paths(snap(start), snap(goal), num_samples=65, check=False)
+
+
+def test_broken_planner_is_caught() -> None:
+    s, g, _ = slice_grid(Config.parse(GENERIC_GOAL), 16)
+    good = summarize(analyze(s, g, perturb="start"))
+    bad = summarize(analyze(s, g, perturb="start", paths_fn=_snapping_planner))
+    assert good["precision"] == good["recall"] == 1.0
+    # The snapped planner is continuous at v (the perturbation is snapped away) and jumps at
+    # δ(θ) = 1/8 instead: recall and precision both collapse.
+    assert bad["recall"] < 0.2
+    assert bad["precision"] is None or bad["precision"] < 0.2
+    assert bad["false_positives"] and any("0.125" in p or "0.875" in p
+                                          for p in bad["false_positives"])
+
+
+# -- chunking, determinism, devices ----------------------------------------------------------------
+
+def test_chunks_and_offsets_equal_one_run() -> None:
+    """Memory is bounded by the chunk: a run of 1.5 chunks equals two separate runs."""
+    s, g = random_pairs(NUM, 2)
+    whole = analyze(s, g, key=4)
+    head = analyze(s[:CHUNK], g[:CHUNK], key=4)
+    tail = analyze(s[CHUNK:], g[CHUNK:], key=4, index_offset=CHUNK)
+    joined = AnalysisResult.concatenate([head, tail])
+    for a, b in zip(jax.tree_util.tree_leaves(whole), jax.tree_util.tree_leaves(joined),
+                    strict=True):
+        np.testing.assert_array_equal(a, b)
+    again = analyze(s, g, key=4)
+    np.testing.assert_array_equal(whole.jump, again.jump)
+    other = analyze(s, g, key=5)
+    assert not np.array_equal(whole.jump, other.jump)
+
+
+_SHARDED = textwrap.dedent("""
+    import sys, numpy as np, jax
+    jax.config.update("jax_enable_x64", {x64})
+    from wedgejax._analyze import _mesh, analyze_pairs
+    from wedgejax._sampling import random_pairs
+    assert len(jax.devices()) == 2 and _mesh(tuple(jax.devices())).size == 2, jax.devices()
+    s, g = random_pairs({num}, 2)
+    r = analyze_pairs(s, g, key=4, chunk_size={chunk}, progress=False)
+    np.savez(sys.argv[1], jump=r.jump, discontinuous=r.discontinuous, domain=r.domain)
+""")
+
+
+def test_two_devices_equal_one(tmp_path) -> None:
+    path = tmp_path / "sharded.npz"
+    env = dict(os.environ, XLA_FLAGS="--xla_force_host_platform_device_count=2",
+               JAX_PLATFORMS="cpu")
+    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    env["PYTHONPATH"] = root + os.pathsep + env.get("PYTHONPATH", "")
+    script = _SHARDED.format(x64=jax.config.jax_enable_x64, num=NUM, chunk=CHUNK)
+    subprocess.run([sys.executable, "-c", script, str(path)], env=env, check=True,
+                   cwd=root, timeout=300)
+    sharded = np.load(path)
+    s, g = random_pairs(NUM, 2)
+    r = analyze(s, g, key=4)
+    np.testing.assert_array_equal(sharded["jump"], r.jump)
+    np.testing.assert_array_equal(sharded["discontinuous"], r.discontinuous)
+    np.testing.assert_array_equal(sharded["domain"], r.domain)
+
+
+# -- the main job --------------------------------------------------------------------------------
+
+@pytest.fixture(scope="module")
+def small_run(tmp_path_factory):
+    out = tmp_path_factory.mktemp("analyze")
+    summary = run_analysis(out, resolution=8, pairs=NUM, seed=1, targeted=NUM,
+                           chunk_size=CHUNK, progress=False)
+    return out, summary
+
+
+def test_run_analysis_summary(small_run) -> None:
+    out, summary = small_run
+    with open(out / "summary.json") as fh:
+        assert json.load(fh)["samples"] == summary["samples"]
+    for key in ("samples", "discontinuous", "precision", "recall", "removable_max_ratio", "U",
+                "V", "W", "deltas", "directions", "num_samples", "seed", "n_circles",
+                "timings", "pairs_per_second"):
+        assert key in summary, key
+    assert summary["precision"] == 1.0 and summary["recall"] == 1.0
+    assert summary["discontinuous"] > 0
+    assert summary["num_samples"] == 65 and summary["seed"] == 1 and summary["n_circles"] == 3
+    assert summary["deltas"] == list(DELTAS)
+    assert summary["directions"]["slice"] == 4 * AXIS_CIRCLES + 4
+    assert summary["directions"]["random"] == 8 * AXIS_CIRCLES + 4
+    assert summary["unmeasured"] < 0.01 * summary["samples"]
+    assert summary["planner_failures"] == 0
+    for key in ("removable_max_ratio", "U", "V", "W"):
+        assert 0 < summary[key] < 1e3, key
+    assert summary["groups"]["cross"]["discontinuous"] == 0
+    assert summary["groups"]["steep"]["discontinuous"] == 0
+    assert summary["groups"]["vertex"]["recall"] == 1.0
+    jumps = summary["scaling"]["jump"]
+    assert min(jumps["vertex (A at v)"]) > 0.1                     # flat: a discontinuity
+    assert jumps["generic"][-1] < 1e-3 * jumps["generic"][1]       # slope 1: continuous
+    assert summary["pairs_per_second"] > 0
+
+
+def test_run_analysis_maps(small_run) -> None:
+    out, summary = small_run
+    assert sorted(summary["maps"]) == sorted(
+        f"analyzer_{k}.png" for k in ("jump", "detected", "domains", "scaling", "proof"))
+    for name in summary["maps"]:
+        path = out / name
+        assert path.stat().st_size < 1_000_000
+        with open(path, "rb") as fh:
+            assert fh.read(8) == b"\x89PNG\r\n\x1a\n"
+
+
+def test_run_analysis_is_deterministic(small_run, tmp_path) -> None:
+    _, summary = small_run
+    again = run_analysis(tmp_path, resolution=8, pairs=NUM, seed=1, targeted=NUM,
+                         chunk_size=CHUNK, progress=False, maps=False)
+    volatile = ("timings", "pairs_per_second", "random_pairs_per_second",
+                "random_paths_per_second", "maps")
+    strip = {k: v for k, v in summary.items() if k not in volatile}
+    assert {k: v for k, v in again.items() if k not in volatile} == strip

@@ -39,7 +39,6 @@ from ._planner import (
 )
 from ._retract import homotopy, retract
 from ._sampling import random_pairs, slice_grid, targeted_pairs
-from .render import FIGURES, render_figures
 from ._space import (
     Config,
     Status,
@@ -52,6 +51,7 @@ from ._space import (
     validate,
     vertex_distance,
 )
+from .render import FIGURES, render_figures
 
 __version__ = "0.1.0"
 

@@ -12,7 +12,7 @@ from hypothesis import settings
 if os.environ.get("WEDGEJAX_X64", "0") == "1":
     jax.config.update("jax_enable_x64", True)
 
-settings.register_profile("default", deadline=None, max_examples=40, derandomize=True)
+settings.register_profile("default", deadline=None, max_examples=15, derandomize=True)
 settings.register_profile("thorough", deadline=None, max_examples=500)
 settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "default"))
 

@@ -18,9 +18,11 @@ from ._analyze import (
     scaling,
     summarize,
 )
+from ._differentiable import COSTS, path_cost, plan_length, time_at_unit_speed, travelled_length
 from ._explain import DOMAIN_NAMES, explain
 from ._homology import betti_numbers, topological_complexity
 from ._network import CROSS, DIAGONAL, NODE, ROUTES, Network, Route, network, routes
+from ._optimal import discretization_bound, optimal_length, optimal_path
 from ._planner import (
     FINAL,
     FIRST,
@@ -35,8 +37,10 @@ from ._planner import (
     path_at,
     plan,
     plan_paths,
+    plan_paths_chunked,
     sample,
 )
+from ._refine import Refined, RefineStatus, path_clearance, refine
 from ._retract import homotopy, retract
 from ._sampling import random_pairs, slice_grid, targeted_pairs
 from ._space import (
@@ -60,6 +64,9 @@ __all__ = [
     "gamma_distance", "config_distance", "linear_min_separation",
     "homotopy", "retract",
     "render_figures", "FIGURES",
+    "travelled_length", "plan_length", "time_at_unit_speed", "path_cost", "COSTS",
+    "refine", "Refined", "RefineStatus", "path_clearance",
+    "optimal_length", "optimal_path", "discretization_bound", "plan_paths_chunked",
     "jump", "analyze_pairs", "AnalysisResult", "Directions", "make_directions", "run_analysis",
     "scaling", "summarize", "slice_grid", "random_pairs", "targeted_pairs",
     "Network", "network", "Route", "routes", "ROUTES", "NODE", "CROSS", "DIAGONAL",

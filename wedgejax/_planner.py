@@ -19,14 +19,16 @@ segments). The path is parametrized by travelled length (|Δθ_A| + |Δθ_B| sum
 
 For one circle (n = 1, X ≃ S¹, TC = 2) the main step is the paper-free two-rule planner on the
 connecting circle D(1): the shorter way round when r(P_i), r(P_f) are not antipodal on D(1)
-(domain 0), half a turn counterclockwise when they are (domain 1); it is split at v so no
-segment crosses the vertex.
+(domain 0, open), counterclockwise by half a turn when they are (domain 1, closed; antipodal up
+to ``ANTIPODAL_TOL``); it is split at v so no segment crosses the vertex.
 """
 
 from __future__ import annotations
 
 import dataclasses
 import functools
+import itertools
+from collections.abc import Iterator
 
 import jax
 import jax.numpy as jnp
@@ -38,7 +40,8 @@ from ._space import Config, Status, status, validate
 from ._types import Array, Bool, Float, Int
 
 __all__ = [
-    "Plan", "plan", "sample", "path_at", "plan_paths", "domain", "is_node_point",
+    "Plan", "plan", "sample", "path_at", "plan_paths", "plan_paths_chunked", "domain",
+    "is_node_point",
     "PRELIMINARY", "FIRST", "MAIN", "THIRD", "FINAL", "STEP_NAMES", "default_route",
     "NODE", "CROSS", "DIAGONAL",
 ]
@@ -160,13 +163,20 @@ def _sanitize(cfg: Config, code, n_circles: int) -> Config:
     return Config(jnp.where(ok, cfg.circle, safe_circle), jnp.where(ok, cfg.angle, safe_angle))
 
 
+ANTIPODAL_TOL = 1e-6
+"""n = 1: r(P_i), r(P_f) count as antipodal on D(1) when their θ_A differ by ½ within this
+tolerance (so decimal inputs such as 0.1 and 0.6 are antipodal in float32 too)."""
+
+
 def _d1_arcs(phi_i, phi_f):
     """n = 1: the move on D(1) from θ_A = φ_i to φ_f, as two pieces that do not cross v.
 
-    Returns ``(domain, [(start_A, end_A), (start_A, end_A)])``; robot B is at θ_A ± ½.
+    Domain 1 (antipodal, |d − ½| ≤ ANTIPODAL_TOL with d = φ_f − φ_i mod 1): counterclockwise
+    by d ≈ ½. Domain 0: the shorter way round. Returns ``(domain, [(start_A, end_A)] * 2)``;
+    robot B is at θ_A + ½.
     """
     d = jnp.mod(phi_f - phi_i, 1.0)
-    antipodal = d == 0.5
+    antipodal = jnp.abs(d - 0.5) <= ANTIPODAL_TOL
     delta = jnp.where(antipodal | (d < 0.5), d, d - 1.0)
     # The first multiple of ½ strictly beyond φ_i in the direction of motion (a node of D(1)).
     up = jnp.floor(2 * phi_i) / 2 + 0.5
@@ -181,7 +191,50 @@ def _normalize(start, end):
     return start - base, end - base
 
 
-def _plan_impl(start: Config, goal: Config, n_circles: int, route: str) -> Plan:
+@functools.cache
+def _route_codes(n_circles: int, route: str) -> tuple[np.ndarray, int]:
+    """The main step of every route, one int32 per move: row ``M·i + f`` for nodes i → f.
+
+    A move's angles are 0, ½ or 1 (nodes and semicircle ends), stored as 2θ in two bits each
+    (start_A, start_B, end_A, end_B), followed by the circles of A and B in ``width`` bits each.
+    One narrow row gather per pair then gives the whole main step.
+    """
+    table = routes(n_circles, route)
+    moves = network(n_circles).move_table()
+    width = max(1, (n_circles - 1).bit_length())
+    if 8 + 2 * width > 31:
+        raise ValueError(f"n_circles = {n_circles} is too large for the packed route table")
+    twice = np.concatenate([moves["start"], moves["end"]], -1) * 2
+    if not np.array_equal(twice, np.round(twice)) or twice.min() < 0 or twice.max() > 2:
+        raise AssertionError("move angles must be 0, 1/2 or 1")
+    fields = [*twice.astype(np.int64).T, *moves["circle"].astype(np.int64).T]
+    shifts = [0, 2, 4, 6, 8, 8 + width]
+    code = sum(f << s for f, s in zip(fields, shifts, strict=True))
+    m = table.moves.shape[0]
+    return code[table.moves].reshape(m * m, table.max_moves).astype(np.int32), width
+
+
+def _decode_move(code: Int[Array, "*batch"], width: int, dtype) -> Segment:
+    """(circle, start, end) of a move packed by :func:`_route_codes`."""
+    def field(shift, bits):
+        return (code >> shift) & ((1 << bits) - 1)
+
+    def angles(shift):
+        return jnp.stack([field(shift, 2), field(shift + 2, 2)], -1).astype(dtype) * 0.5
+
+    circle = jnp.stack([field(8, width), field(8 + width, width)], -1)
+    return circle, angles(0), angles(4)
+
+
+Segment = tuple[Int[Array, "*batch 2"], Float[Array, "*batch 2"], Float[Array, "*batch 2"]]
+
+
+def _segments(start: Config, goal: Config, n_circles: int, route: str):
+    """The S segments (circle, start angles, end angles) of each plan, each ``(*batch, 2)``.
+
+    Returns ``(segments, states, nodes, code)``; invalid pairs are planned from a fixed valid
+    stand-in (:func:`_sanitize`) and flagged by ``code`` only.
+    """
     code = jnp.maximum(status(start, n_circles), status(goal, n_circles))
     start, goal = _sanitize(start, code, n_circles), _sanitize(goal, code, n_circles)
     r_i, r_f = retract(start), retract(goal)
@@ -189,9 +242,8 @@ def _plan_impl(start: Config, goal: Config, n_circles: int, route: str) -> Plan:
     state_i, node_i, first_i = classify(r_i, same_i, n_circles)
     state_f, node_f, first_f = classify(r_f, same_f, n_circles)
     dtype = start.angle.dtype
-    batch = start.shape
 
-    def seg(circle, a, b):
+    def seg(circle, a, b) -> Segment:
         return circle, a.astype(dtype), b.astype(dtype)
 
     head = [seg(start.circle, start.angle, r_i.angle), seg(start.circle, r_i.angle, first_i)]
@@ -205,30 +257,29 @@ def _plan_impl(start: Config, goal: Config, n_circles: int, route: str) -> Plan:
         for a0, a1 in pieces:
             (a0, a1), (b0, b1) = _normalize(a0, a1), _normalize(a0 + 0.5, a1 + 0.5)
             main.append(seg(start.circle, jnp.stack([a0, b0], -1), jnp.stack([a1, b1], -1)))
-        nodes = jnp.full((*batch, 2), -1, jnp.int32)
+        nodes = jnp.full((*start.shape, 2), -1, jnp.int32)
     else:
-        table = routes(n_circles, route)
-        moves = network(n_circles).move_table()
-        ids = jnp.asarray(table.moves)[node_i, node_f]                      # (*batch, L)
-        m_circle = jnp.asarray(moves["circle"])[ids]
-        m_start = jnp.asarray(moves["start"], dtype)[ids]
-        m_end = jnp.asarray(moves["end"], dtype)[ids]
-        main = [(m_circle[..., k, :], m_start[..., k, :], m_end[..., k, :])
-                for k in range(table.max_moves)]
+        codes, width = _route_codes(n_circles, route)
+        moves = jnp.asarray(codes)[node_i * network(n_circles).num_nodes + node_f]  # (*b, L)
+        main = [_decode_move(moves[..., k], width, dtype) for k in range(codes.shape[-1])]
         nodes = jnp.stack([node_i, node_f], -1)
-    segments = [*head, *main, *tail]
-    circle = jnp.stack([s[0] for s in segments], -2).astype(jnp.int32)
-    seg_start = jnp.stack([s[1] for s in segments], -2)
-    seg_end = jnp.stack([s[2] for s in segments], -2)
-    steps = np.array([PRELIMINARY, FIRST, *([MAIN] * len(main)), THIRD, FINAL], np.int32)
+    states = jnp.stack([state_i, state_f], -1)
+    return [*head, *main, *tail], states, nodes, code
+
+
+def _plan_impl(start: Config, goal: Config, n_circles: int, route: str) -> Plan:
+    segments, states, nodes, code = _segments(start, goal, n_circles, route)
+    circle, seg_start, seg_end = (jnp.stack(x, -2) for x in zip(*segments, strict=True))
+    steps = np.array([PRELIMINARY, FIRST, *([MAIN] * (len(segments) - 4)), THIRD, FINAL],
+                     np.int32)
     bad = (code != Status.OK)[..., None, None]
-    nan = jnp.asarray(jnp.nan, dtype)
+    nan = jnp.asarray(jnp.nan, seg_start.dtype)
     return Plan(
-        circle=circle,
+        circle=circle.astype(jnp.int32),
         start=jnp.where(bad, nan, seg_start),
         end=jnp.where(bad, nan, seg_end),
-        step=jnp.broadcast_to(jnp.asarray(steps), (*batch, len(segments))),
-        states=jnp.stack([state_i, state_f], -1),
+        step=jnp.broadcast_to(jnp.asarray(steps), (*code.shape, len(segments))),
+        states=states,
         nodes=nodes,
         status=code,
         n_circles=n_circles,
@@ -257,35 +308,61 @@ def plan(start: Config, goal: Config, n_circles: int = 3, route: str | None = No
 
 # -- sampling by travelled length ----------------------------------------------------------------
 
-def _evaluate(p: Plan, t: Float[Array, "*batch K"]) -> Config:
-    """Positions at fractions ``t`` of the travelled length; t = 0, 1 give P_i, P_f exactly."""
-    lengths = p.segment_length                                       # (*b, S)
-    cum_end = jnp.cumsum(lengths, axis=-1)
-    total = cum_end[..., -1:]
-    s = t * total                                                    # (*b, K)
-    # Segment index: how many segments (but the last) end at or before s. Zero-length
-    # segments are skipped, so each sample lies on a segment of positive length.
-    idx = jnp.sum(cum_end[..., None, :-1] <= s[..., :, None], axis=-1)
+def _evaluate_segments(segments: list[Segment], valid: Bool[Array, "*batch"],
+                       t: Float[Array, "*batch K"]) -> Config:
+    """Positions at fractions ``t`` of the travelled length; t = 0, 1 give P_i, P_f exactly.
 
-    def take2(x):                                                    # (*b, S, 2) → (*b, K, 2)
-        return jnp.take_along_axis(x, idx[..., None], axis=-2)
+    The sample at arc length s = t·L lies on segment ``j`` = the number of segments (but the
+    last) that end at or before s, so zero-length segments are skipped, at the fraction
+    (s − begin_j) / length_j of it. ``j`` is never formed: one select per segment boundary picks
+    that segment's data, elementwise in (pair, sample), so XLA fuses the whole chain into one
+    vectorized loop per output (a gather per sample does not vectorize on CPU). Each segment's
+    length enters as its reciprocal (0 for a segment of length 0), which keeps divisions out of
+    the per-sample loop.
+    """
+    def scalar(x):                                                   # (*b,) → (*b, 1, 1)
+        return x[..., None, None]
 
-    seg_len = jnp.take_along_axis(lengths, idx, axis=-1)
-    seg_begin = jnp.take_along_axis(cum_end - lengths, idx, axis=-1)
-    positive = seg_len > 0
-    frac = jnp.where(positive, (s - seg_begin) / jnp.where(positive, seg_len, 1.0), 0.0)
-    frac = jnp.clip(frac, 0.0, 1.0)[..., None]
-    a0, a1 = take2(p.start), take2(p.end)
-    angle = jnp.mod(a0 + frac * (a1 - a0), 1.0)
-    circle = take2(p.circle)
+    def pair(x):                                                     # (*b, 2) → (*b, 1, 2)
+        return x[..., None, :]
+
+    def reciprocal(length):                                          # double-where: NaN-safe
+        positive = length > 0
+        return jnp.where(positive, 1.0 / jnp.where(positive, length, 1.0), 0.0)
+
+    lengths = [jnp.abs(e[..., 0] - a[..., 0]) + jnp.abs(e[..., 1] - a[..., 1])
+               for _, a, e in segments]
+    cum_end = list(itertools.accumulate(lengths))
+    s = (t * cum_end[-1][..., None])[..., None]                      # (*b, K, 1)
+    circle, a0, a1 = (pair(x) for x in segments[0])
+    inv_len, begin = scalar(reciprocal(lengths[0])), scalar(cum_end[0] - lengths[0])
+    for k in range(1, len(segments)):
+        on = scalar(cum_end[k - 1]) <= s                             # s is past segment k − 1
+        c_k, a0_k, a1_k = segments[k]
+        circle = jnp.where(on, pair(c_k), circle)
+        a0, a1 = jnp.where(on, pair(a0_k), a0), jnp.where(on, pair(a1_k), a1)
+        inv_len = jnp.where(on, scalar(reciprocal(lengths[k])), inv_len)
+        begin = jnp.where(on, scalar(cum_end[k] - lengths[k]), begin)
+    frac = jnp.clip(jnp.where(inv_len > 0, (s - begin) * inv_len, 0.0), 0.0, 1.0)
+    angle = a0 + frac * (a1 - a0)
+    angle = angle - jnp.floor(angle)                                 # mod 1 (angle ∈ [0, 1])
+    c_first, a_first, _ = segments[0]
+    c_last, _, a_last = segments[-1]
     first = (t == 0)[..., None]
     last = (t == 1)[..., None]
-    angle = jnp.where(first, p.start[..., None, 0, :], angle)
-    angle = jnp.where(last, jnp.mod(p.end[..., None, -1, :], 1.0), angle)
-    circle = jnp.where(first, p.circle[..., None, 0, :], circle)
-    circle = jnp.where(last, p.circle[..., None, -1, :], circle)
-    bad = ~p.valid[..., None, None]
+    angle = jnp.where(first, pair(a_first), angle)
+    angle = jnp.where(last, pair(a_last - jnp.floor(a_last)), angle)
+    circle = jnp.where(first, pair(c_first), circle)
+    circle = jnp.where(last, pair(c_last), circle)
+    bad = ~scalar(valid)
     return Config(jnp.where(bad, -1, circle), jnp.where(bad, jnp.nan, angle))
+
+
+def _evaluate(p: Plan, t: Float[Array, "*batch K"]) -> Config:
+    """:func:`_evaluate_segments` on the segments of a plan."""
+    segments = [(p.circle[..., k, :], p.start[..., k, :], p.end[..., k, :])
+                for k in range(p.circle.shape[-2])]
+    return _evaluate_segments(segments, p.valid, t)
 
 
 @functools.partial(jax.jit, static_argnames=("num_samples",))
@@ -297,8 +374,7 @@ def sample(p: Plan, num_samples: int = 129) -> Config:
     """
     if num_samples < 2:
         raise ValueError(f"num_samples must be >= 2, got {num_samples}")
-    t = jnp.linspace(0.0, 1.0, num_samples, dtype=p.start.dtype)
-    return _evaluate(p, jnp.broadcast_to(t, (*p.shape, num_samples)))
+    return _evaluate(p, jnp.linspace(0.0, 1.0, num_samples, dtype=p.start.dtype))
 
 
 @jax.jit
@@ -323,9 +399,63 @@ def plan_paths(start: Config, goal: Config, num_samples: int = 129, n_circles: i
                            route=route)
 
 
-@functools.partial(jax.jit, static_argnames=("num_samples", "n_circles", "route"))
-def _plan_paths_jit(start, goal, num_samples, n_circles, route):
-    return sample(_plan_impl(start, goal, n_circles, route), num_samples)
+def _plan_paths_impl(start, goal, num_samples, n_circles, route):
+    if num_samples < 2:
+        raise ValueError(f"num_samples must be >= 2, got {num_samples}")
+    segments, _, _, code = _segments(start, goal, n_circles, route)
+    t = jnp.linspace(0.0, 1.0, num_samples, dtype=start.angle.dtype)
+    return _evaluate_segments(segments, code == Status.OK, t)
+
+
+_STATIC = ("num_samples", "n_circles", "route")
+_plan_paths_jit = jax.jit(_plan_paths_impl, static_argnames=_STATIC)
+
+
+@functools.partial(jax.jit, static_argnames=_STATIC, donate_argnames="out", keep_unused=True)
+def _plan_paths_into(start, goal, out, num_samples, n_circles, route):
+    """:func:`_plan_paths_jit` writing into the donated buffers of ``out`` (same shapes)."""
+    del out
+    return _plan_paths_impl(start, goal, num_samples, n_circles, route)
+
+
+def plan_paths_chunked(start: Config, goal: Config, num_samples: int = 129, n_circles: int = 3,
+                       route: str | None = None, *, chunk: int = 16384, check: bool = True
+                       ) -> Iterator[Config]:
+    """:func:`plan_paths` over a large batch, one chunk at a time, in bounded memory.
+
+    Yields NumPy-backed Configs ``(n, num_samples, 2)`` for consecutive chunks of the flattened
+    batch (``n = chunk`` but for the last one). Every chunk runs the same compiled kernel (the
+    last one is padded), which writes into the donated output buffers of the chunk before the
+    previous one: no fresh memory is paged in per chunk, and peak memory is two chunks whatever
+    the batch size. Results equal :func:`plan_paths`. A yielded Config is overwritten two chunks
+    later unless it is still referenced then (its buffers are then kept and new ones are
+    allocated); copy it (``np.array``) to keep it without holding up the reuse.
+    """
+    if not isinstance(chunk, int | np.integer) or chunk < 1:
+        raise ValueError(f"chunk must be a positive integer, got {chunk!r}")
+    if num_samples < 2:
+        raise ValueError(f"num_samples must be >= 2, got {num_samples}")
+    start, goal, n_circles, route = _prepare(start, goal, n_circles, route, check)
+    arrays = [np.asarray(x).reshape(-1, 2) for x in (start.circle, start.angle, goal.circle,
+                                                      goal.angle)]
+    chunk = min(int(chunk), max(1, len(arrays[0])))        # a small batch is a single chunk
+    return _chunks(arrays, chunk, num_samples, n_circles, route)
+
+
+def _chunks(arrays, chunk, num_samples, n_circles, route) -> Iterator[Config]:
+    size = len(arrays[0])
+    shape = (chunk, num_samples, 2)
+    # Two output buffers in turn: while a consumer's loop still holds chunk i − 1, chunk i
+    # overwrites the buffers of chunk i − 2.
+    buffers = [Config(jnp.zeros(shape, jnp.int32), jnp.zeros(shape, arrays[1].dtype))
+               for _ in range(2)]
+    for i, lo in enumerate(range(0, size, chunk)):
+        n = min(chunk, size - lo)
+        part = [np.pad(x[lo:lo + n], ((0, chunk - n), (0, 0)), mode="edge") for x in arrays]
+        out = buffers[i % 2] = _plan_paths_into(
+            Config(*part[:2]), Config(*part[2:]), buffers[i % 2], num_samples=num_samples,
+            n_circles=n_circles, route=route)
+        yield Config(np.asarray(out.circle)[:n], np.asarray(out.angle)[:n])
 
 
 # -- domains of continuity (SPEC s.5) ------------------------------------------------------------

@@ -1,0 +1,80 @@
+"""Differentiable length functionals of plans and sampled paths (gradient-facing API).
+
+Inside each domain of continuity (SPEC s.5) the planned path depends smoothly on the endpoints'
+angles and on t: :func:`~wedgejax.plan`, :func:`~wedgejax.sample`, :func:`~wedgejax.path_at` and
+:func:`~wedgejax.plan_paths` compose with ``jax.grad`` with respect to the angles (and t); circle
+indices are discrete and carry no gradient. Every functional here is NaN-safe: gradients are
+finite for every valid input (``|x|`` and ``max`` at ties have finite one-sided derivatives,
+divisions are double-where guarded), and invalid plans give NaN values (failure as data).
+
+- travelled length of a plan: Σ_segments |Δθ_A| + |Δθ_B| (the planner's parameter, SPEC s.4);
+- travelled length of a sampled path: Σ_k d_Γ(a_k, a_{k+1}) + d_Γ(b_k, b_{k+1}) (each robot on
+  the geodesic of Γ between consecutive samples; a lower bound of the plan's length that
+  converges to it as the sampling is refined);
+- time at unit top speed: each robot moves at speed ≤ 1, so a segment on which both move linearly
+  takes max(|Δθ_A|, |Δθ_B|); summed over segments (plan) or pieces (sampled path).
+"""
+
+from __future__ import annotations
+
+import functools
+
+import jax
+import jax.numpy as jnp
+
+from ._planner import Plan, plan
+from ._space import Config, gamma_distance
+from ._types import Array, ArrayLike, Float, Scalar
+
+__all__ = ["travelled_length", "plan_length", "time_at_unit_speed", "path_cost", "COSTS"]
+
+COSTS = ("length", "time")
+"""Cost functionals of :func:`path_cost`: travelled length or time at unit top speed."""
+
+
+def _piece_lengths(paths: Config) -> Float[Array, "*batch P 2"]:
+    """Each robot's geodesic distance on Γ between consecutive samples: ``(*batch, K−1, 2)``."""
+    c, a = paths.circle, paths.angle
+    return gamma_distance(c[..., :-1, :], a[..., :-1, :], c[..., 1:, :], a[..., 1:, :])
+
+
+def travelled_length(paths: Config) -> Scalar:
+    """Σ_k d_Γ(a_k, a_{k+1}) + d_Γ(b_k, b_{k+1}) over a sampled path ``(*batch, K, 2)``."""
+    return jnp.sum(_piece_lengths(paths), axis=(-2, -1))
+
+
+def plan_length(p: Plan) -> Scalar:
+    """Exact travelled length of a plan, Σ_segments |Δθ_A| + |Δθ_B| (NaN for invalid plans)."""
+    return p.length
+
+
+def time_at_unit_speed(x: Plan | Config) -> Scalar:
+    """Duration at unit top speed: Σ max(|Δθ_A|, |Δθ_B|) over a plan's segments, or over a
+    sampled path's pieces (geodesic distances on Γ)."""
+    if isinstance(x, Plan):
+        steps = jnp.abs(x.end - x.start)
+    elif isinstance(x, Config):
+        steps = _piece_lengths(x)
+    else:
+        raise TypeError(f"expected a Plan or a Config, got {type(x).__name__}")
+    return jnp.sum(jnp.max(steps, axis=-1), axis=-1)
+
+
+@functools.partial(jax.jit, static_argnames=("n_circles", "route", "cost"))
+def path_cost(start_angle: ArrayLike, goal_angle: ArrayLike, start_circle: ArrayLike,
+              goal_circle: ArrayLike, n_circles: int = 3, route: str | None = None,
+              cost: str = "length") -> Scalar:
+    """Cost of the plan from (start_circle, start_angle) to (goal_circle, goal_angle).
+
+    Angles first, so ``jax.value_and_grad(path_cost, argnums=(0, 1))`` differentiates with respect
+    to both endpoints' angles ``(*batch, 2)``; circles are integer ``(*batch, 2)`` (no gradient).
+    ``cost`` is ``"length"`` (:func:`plan_length`) or ``"time"`` (:func:`time_at_unit_speed`).
+    Jit-compiled; invalid pairs give NaN.
+    """
+    if cost not in COSTS:
+        raise ValueError(f"cost must be one of {COSTS}, got {cost!r}")
+    dtype = jnp.result_type(start_angle, goal_angle, float)
+    start = Config.of(start_circle, start_angle, dtype)
+    goal = Config.of(goal_circle, goal_angle, dtype)
+    p = plan(start, goal, n_circles=n_circles, route=route)
+    return plan_length(p) if cost == "length" else time_at_unit_speed(p)

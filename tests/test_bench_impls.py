@@ -105,3 +105,21 @@ def test_python_planner_samples_the_readme_example_exactly():
     assert circles[-1] == (2, 2) and angles[-1] == (0.4, 0.9)
     steps = np.abs(np.diff(np.array(angles), axis=0))
     assert np.minimum(steps, 1 - steps).sum(-1).max() <= 2.2 / (K - 1) + 1e-12
+
+
+def test_chunked_stream_equals_plan_paths_even_when_chunks_are_kept():
+    # The benchmark streams wedgejax through plan_paths_chunked (donated, reused buffers).
+    from wedgejax._planner import plan_paths_chunked
+
+    rng = np.random.default_rng(7)
+    sc, gc = rng.integers(0, 3, (37, 2)), rng.integers(0, 3, (37, 2))
+    sa, ga = rng.uniform(0.05, 0.95, (37, 2)), rng.uniform(0.05, 0.95, (37, 2))
+    start, goal = wj.Config.of(sc, sa), wj.Config.of(gc, ga)
+    ref = wj.plan_paths(start, goal, 9, check=False)
+    kept = list(plan_paths_chunked(start, goal, 9, chunk=16, check=False))   # all held at once
+    assert [len(c.angle) for c in kept] == [16, 16, 5]
+    streamed = [wj.Config(np.array(c.circle), np.array(c.angle))            # copied, released
+                for c in plan_paths_chunked(start, goal, 9, chunk=16, check=False)]
+    for chunks in (kept, streamed):
+        np.testing.assert_array_equal(np.concatenate([c.angle for c in chunks]), ref.angle)
+        np.testing.assert_array_equal(np.concatenate([c.circle for c in chunks]), ref.circle)

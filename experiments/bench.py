@@ -51,10 +51,10 @@ HEADLINE = (10**6, 129)
 
 
 def chunk_for(num_samples: int) -> int:
-    """Pairs per chunk: a power of two with at most 2²² samples (17 MB per float32 output
-    array) and at most 16384 pairs, so that XLA's per-call temporaries stay small enough for
-    malloc to reuse them (a larger chunk pages them in afresh on every call)."""
-    return min(16384, 1 << max(10, (2**22 // num_samples).bit_length() - 1))
+    """Pairs per chunk: the chunked API's default (:func:`wedgejax.default_chunk`)."""
+    from wedgejax import default_chunk
+
+    return default_chunk(num_samples)
 
 
 # -- subprocess workers (fresh interpreters: float64 mode, cold compiles, caches, devices) --------

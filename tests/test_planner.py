@@ -297,3 +297,40 @@ def test_zero_length_path_is_constant():
     paths = wj.plan_paths(p, p, 9)
     np.testing.assert_array_equal(paths.angle, np.broadcast_to(p.angle, (9, 2)))
     assert float(wj.plan(p, p).length) == 0.0
+
+
+def test_chunked_stream_default_chunk_and_bad_chunks():
+    for k in (2, 33, 129, 513, 4097, 10**5):
+        c = wj.default_chunk(k)
+        assert 1024 <= c <= 16384 and c & (c - 1) == 0          # a power of two in range
+        assert c * k <= 2**22 or c == 1024                      # ≤ 17 MB per float32 output
+    rng = np.random.default_rng(5)
+    start = wj.Config.of(rng.integers(0, 3, (3000, 2)), rng.uniform(0.01, 0.49, (3000, 2)))
+    goal = wj.Config.of(rng.integers(0, 3, (3000, 2)), rng.uniform(0.51, 0.99, (3000, 2)))
+    ref = wj.plan_paths(start, goal, 4097)
+    chunks = [np.array(c.angle) for c in wj.plan_paths_chunked(start, goal, 4097)]
+    assert [len(c) for c in chunks] == [1024, 1024, 952]        # default_chunk(4097) = 1024
+    np.testing.assert_array_equal(np.concatenate(chunks), ref.angle)
+    for bad in (0, -3, 2.5, True):
+        with pytest.raises(ValueError, match="chunk"):
+            wj.plan_paths_chunked(start, goal, 9, chunk=bad)
+
+
+def test_eager_validation_is_one_cached_kernel(caplog):
+    # validate() runs status() as one jit-compiled kernel: a second call compiles nothing.
+    from wedgejax._space import _status_jit
+
+    rng = np.random.default_rng(6)
+    shape = (13, 7, 2)                                          # a shape no other test uses
+    cfg = wj.Config.of(rng.integers(0, 3, shape), rng.uniform(0.01, 0.49, shape))
+    other = wj.Config(cfg.circle, cfg.angle + 0.5)
+    before = _status_jit._cache_size()
+    wj.validate(cfg)
+    assert _status_jit._cache_size() == before + 1               # a new shape: one kernel
+    with jax.log_compiles(True), caplog.at_level(logging.DEBUG):
+        caplog.clear()
+        wj.validate(other)
+    assert _status_jit._cache_size() == before + 1
+    assert not [r for r in caplog.records if "Compiling" in r.getMessage()]
+    with pytest.raises(ValueError, match=r"cfg\[3, 5\]: collision"):
+        wj.validate(wj.Config(cfg.circle.at[3, 5].set(1), cfg.angle.at[3, 5].set(0.3)))

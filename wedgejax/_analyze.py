@@ -78,10 +78,11 @@ KAPPA = 10.0
 NUM_SAMPLES = 65
 """Default samples K per path for the analyzer's planner."""
 
-CHUNK_SIZE = 1024
+CHUNK_SIZE = 256
 """Default pairs per chunk (rounded up to a multiple of the device count). With 20 directions
-and 2 sizes a chunk plans 41 × 1024 paths: about 45 MB of sampled paths, reused page by page
-(larger chunks spent more time in page faults on fresh output buffers)."""
+and 2 sizes a chunk plans 41 × 256 paths: about 11 MB of sampled paths at K = 65. Measured on
+2 cores, 256 ran 1.3–1.4× faster than 1024 (44 MB): output buffers above glibc's 32 MB mmap
+threshold are mapped afresh, and page-faulted in, on every call."""
 
 GENERIC, JPOINT, CROSS_CENTER = 0, 1, 2
 """Kinds of an endpoint: not a node point, a j-point preimage (exactly one robot at v), a

@@ -40,7 +40,8 @@ from ._space import Config, Status, status, validate
 from ._types import Array, Bool, Float, Int
 
 __all__ = [
-    "Plan", "plan", "sample", "path_at", "plan_paths", "plan_paths_chunked", "domain",
+    "Plan", "plan", "sample", "path_at", "plan_paths", "plan_paths_chunked", "default_chunk",
+    "domain",
     "is_node_point",
     "PRELIMINARY", "FIRST", "MAIN", "THIRD", "FINAL", "STEP_NAMES", "default_route",
     "NODE", "CROSS", "DIAGONAL",
@@ -318,13 +319,17 @@ def _evaluate_segments(segments: list[Segment], valid: Bool[Array, "*batch"],
     that segment's data, elementwise in (pair, sample), so XLA fuses the whole chain into one
     vectorized loop per output (a gather per sample does not vectorize on CPU). Each segment's
     length enters as its reciprocal (0 for a segment of length 0), which keeps divisions out of
-    the per-sample loop.
+    the per-sample loop, and both robots' circles travel packed in one int32 (A in the low,
+    B in the high 16 bits), so the circle output needs one select chain, not two.
     """
     def scalar(x):                                                   # (*b,) → (*b, 1, 1)
         return x[..., None, None]
 
     def pair(x):                                                     # (*b, 2) → (*b, 1, 2)
         return x[..., None, :]
+
+    def packed(circle):                                              # (*b, 2) → (*b, 1, 1)
+        return scalar(circle[..., 0] | (circle[..., 1] << 16))
 
     def reciprocal(length):                                          # double-where: NaN-safe
         positive = length > 0
@@ -334,12 +339,12 @@ def _evaluate_segments(segments: list[Segment], valid: Bool[Array, "*batch"],
                for _, a, e in segments]
     cum_end = list(itertools.accumulate(lengths))
     s = (t * cum_end[-1][..., None])[..., None]                      # (*b, K, 1)
-    circle, a0, a1 = (pair(x) for x in segments[0])
+    circles, a0, a1 = packed(segments[0][0]), pair(segments[0][1]), pair(segments[0][2])
     inv_len, begin = scalar(reciprocal(lengths[0])), scalar(cum_end[0] - lengths[0])
     for k in range(1, len(segments)):
         on = scalar(cum_end[k - 1]) <= s                             # s is past segment k − 1
         c_k, a0_k, a1_k = segments[k]
-        circle = jnp.where(on, pair(c_k), circle)
+        circles = jnp.where(on, packed(c_k), circles)
         a0, a1 = jnp.where(on, pair(a0_k), a0), jnp.where(on, pair(a1_k), a1)
         inv_len = jnp.where(on, scalar(reciprocal(lengths[k])), inv_len)
         begin = jnp.where(on, scalar(cum_end[k] - lengths[k]), begin)
@@ -352,8 +357,9 @@ def _evaluate_segments(segments: list[Segment], valid: Bool[Array, "*batch"],
     last = (t == 1)[..., None]
     angle = jnp.where(first, pair(a_first), angle)
     angle = jnp.where(last, pair(a_last - jnp.floor(a_last)), angle)
-    circle = jnp.where(first, pair(c_first), circle)
-    circle = jnp.where(last, pair(c_last), circle)
+    circles = jnp.where(first, packed(c_first), circles)
+    circles = jnp.where(last, packed(c_last), circles)
+    circle = (circles >> jnp.array([0, 16], jnp.int32)) & 0xFFFF     # unpack (A, B)
     bad = ~scalar(valid)
     return Config(jnp.where(bad, -1, circle), jnp.where(bad, jnp.nan, angle))
 
@@ -418,23 +424,34 @@ def _plan_paths_into(start, goal, out, num_samples, n_circles, route):
     return _plan_paths_impl(start, goal, num_samples, n_circles, route)
 
 
+def default_chunk(num_samples: int) -> int:
+    """Pairs per chunk of :func:`plan_paths_chunked`: a power of two with at most 2²² samples
+    (17 MB per float32 output array), between 1024 and 16384 pairs.
+
+    Below glibc's 32 MB mmap threshold XLA's output and temporary buffers are reused from the
+    heap; larger ones are mapped, and page-faulted in, afresh on every call.
+    """
+    return min(16384, 1 << max(10, (2**22 // max(int(num_samples), 1)).bit_length() - 1))
+
+
 def plan_paths_chunked(start: Config, goal: Config, num_samples: int = 129, n_circles: int = 3,
-                       route: str | None = None, *, chunk: int = 16384, check: bool = True
+                       route: str | None = None, *, chunk: int | None = None, check: bool = True
                        ) -> Iterator[Config]:
     """:func:`plan_paths` over a large batch, one chunk at a time, in bounded memory.
 
     Yields NumPy-backed Configs ``(n, num_samples, 2)`` for consecutive chunks of the flattened
-    batch (``n = chunk`` but for the last one). Every chunk runs the same compiled kernel (the
-    last one is padded), which writes into the donated output buffers of the chunk before the
-    previous one: no fresh memory is paged in per chunk, and peak memory is two chunks whatever
-    the batch size. Results equal :func:`plan_paths`. A yielded Config is overwritten two chunks
+    batch (``n = chunk``, default :func:`default_chunk`, but for the last one). Every chunk
+    runs the same compiled kernel (the last one is padded), which writes into the donated
+    output buffers of the chunk before the previous one: no fresh memory is paged in per chunk,
+    and peak memory is two chunks whatever the batch size. Results equal :func:`plan_paths`. A yielded Config is overwritten two chunks
     later unless it is still referenced then (its buffers are then kept and new ones are
     allocated); copy it (``np.array``) to keep it without holding up the reuse.
     """
-    if not isinstance(chunk, int | np.integer) or chunk < 1:
-        raise ValueError(f"chunk must be a positive integer, got {chunk!r}")
     if num_samples < 2:
         raise ValueError(f"num_samples must be >= 2, got {num_samples}")
+    chunk = default_chunk(num_samples) if chunk is None else chunk
+    if not isinstance(chunk, int | np.integer) or isinstance(chunk, bool) or chunk < 1:
+        raise ValueError(f"chunk must be a positive integer, got {chunk!r}")
     start, goal, n_circles, route = _prepare(start, goal, n_circles, route, check)
     arrays = [np.asarray(x).reshape(-1, 2) for x in (start.circle, start.angle, goal.circle,
                                                       goal.angle)]

@@ -177,6 +177,9 @@ def status(cfg: Config, n_circles: int = 3) -> Int[Array, "*batch"]:
     return jnp.where(finite, code, Status.NAN).astype(jnp.int32)
 
 
+_status_jit = jax.jit(status, static_argnames="n_circles")
+
+
 def validate(cfg: Config, n_circles: int = 3, name: str = "cfg") -> Config:
     """Check ``cfg`` eagerly; raise ``ValueError`` naming the first bad batch index and reason.
 
@@ -195,7 +198,9 @@ def validate(cfg: Config, n_circles: int = 3, name: str = "cfg") -> Config:
             f"{name}.circle and {name}.angle must both have shape (..., 2) (robots A, B), "
             f"got {circle.shape} and {angle.shape}"
         )
-    codes = np.asarray(status(cfg, n_circles))
+    # One compiled kernel (cached, also by the persistent compilation cache), not op by op.
+    codes = np.asarray(_status_jit(Config(jnp.asarray(circle), jnp.asarray(angle)),
+                                   n_circles=int(n_circles)))
     bad = np.argwhere(codes != Status.OK)
     if np.any(codes != Status.OK):
         index = tuple(int(i) for i in bad[0]) if codes.ndim else ()

@@ -121,9 +121,11 @@ def _worker(task: str, arg: dict) -> dict:
         t0 = time.perf_counter()
         _analyze.analyze_pairs(start, goal, progress=False)
         first = time.perf_counter() - t0
-        t0 = time.perf_counter()
-        result = _analyze.analyze_pairs(start, goal, progress=False)
-        steady = time.perf_counter() - t0
+        steady = float("inf")
+        for _ in range(2):                                   # best of two steady runs
+            t0 = time.perf_counter()
+            result = _analyze.analyze_pairs(start, goal, progress=False)
+            steady = min(steady, time.perf_counter() - t0)
         return {"devices": len(jax.devices()), "pairs": arg["pairs"], "first_s": first,
                 "steady_s": steady, "pairs_per_s": arg["pairs"] / steady,
                 "discontinuous": int(np.sum(np.asarray(result.discontinuous)))}
@@ -318,7 +320,7 @@ def main(argv=None) -> dict:
     quick = args.quick
     sizes = (5 * 10**4,) if quick else SIZES
     samples = SAMPLES
-    repeats = 2 if quick else 3
+    repeats = 2 if quick else 5
     python_pairs = 200 if quick else 10**4
     stream_sizes = (10**5, 10**6) if quick else (10**6, 10**7)
     analyzer_pairs = 1024 if quick else 8192

@@ -315,12 +315,13 @@ def _evaluate_segments(segments: list[Segment], valid: Bool[Array, "*batch"],
 
     The sample at arc length s = t·L lies on segment ``j`` = the number of segments (but the
     last) that end at or before s, so zero-length segments are skipped, at the fraction
-    (s − begin_j) / length_j of it. ``j`` is never formed: one select per segment boundary picks
-    that segment's data, elementwise in (pair, sample), so XLA fuses the whole chain into one
-    vectorized loop per output (a gather per sample does not vectorize on CPU). Each segment's
-    length enters as its reciprocal (0 for a segment of length 0), which keeps divisions out of
-    the per-sample loop, and both robots' circles travel packed in one int32 (A in the low,
-    B in the high 16 bits), so the circle output needs one select chain, not two.
+    (s − begin_j) / length_j of it; begin_j is the very threshold s passed to reach segment j,
+    so the fraction is never negative. ``j`` is never formed: one select per segment boundary
+    picks that segment's data, elementwise in (pair, sample), so XLA fuses the whole chain into
+    one vectorized loop per output (a gather per sample does not vectorize on CPU). Each
+    segment's length enters as its reciprocal (0 for a segment of length 0), which keeps
+    divisions out of the per-sample loop, and both robots' circles travel packed in one int32
+    (A in the low, B in the high 16 bits), so the circle output needs one select chain, not two.
     """
     def scalar(x):                                                   # (*b,) → (*b, 1, 1)
         return x[..., None, None]
@@ -340,15 +341,16 @@ def _evaluate_segments(segments: list[Segment], valid: Bool[Array, "*batch"],
     cum_end = list(itertools.accumulate(lengths))
     s = (t * cum_end[-1][..., None])[..., None]                      # (*b, K, 1)
     circles, a0, a1 = packed(segments[0][0]), pair(segments[0][1]), pair(segments[0][2])
-    inv_len, begin = scalar(reciprocal(lengths[0])), scalar(cum_end[0] - lengths[0])
+    inv_len, begin = scalar(reciprocal(lengths[0])), jnp.zeros_like(scalar(cum_end[0]))
     for k in range(1, len(segments)):
-        on = scalar(cum_end[k - 1]) <= s                             # s is past segment k − 1
+        threshold = scalar(cum_end[k - 1])
+        on = threshold <= s                                          # s is past segment k − 1
         c_k, a0_k, a1_k = segments[k]
         circles = jnp.where(on, packed(c_k), circles)
         a0, a1 = jnp.where(on, pair(a0_k), a0), jnp.where(on, pair(a1_k), a1)
         inv_len = jnp.where(on, scalar(reciprocal(lengths[k])), inv_len)
-        begin = jnp.where(on, scalar(cum_end[k] - lengths[k]), begin)
-    frac = jnp.clip(jnp.where(inv_len > 0, (s - begin) * inv_len, 0.0), 0.0, 1.0)
+        begin = jnp.where(on, threshold, begin)
+    frac = jnp.clip((s - begin) * inv_len, 0.0, 1.0)                 # 0 on a zero-length path
     angle = a0 + frac * (a1 - a0)
     angle = angle - jnp.floor(angle)                                 # mod 1 (angle ∈ [0, 1])
     c_first, a_first, _ = segments[0]
@@ -443,9 +445,10 @@ def plan_paths_chunked(start: Config, goal: Config, num_samples: int = 129, n_ci
     batch (``n = chunk``, default :func:`default_chunk`, but for the last one). Every chunk
     runs the same compiled kernel (the last one is padded), which writes into the donated
     output buffers of the chunk before the previous one: no fresh memory is paged in per chunk,
-    and peak memory is two chunks whatever the batch size. Results equal :func:`plan_paths`. A yielded Config is overwritten two chunks
-    later unless it is still referenced then (its buffers are then kept and new ones are
-    allocated); copy it (``np.array``) to keep it without holding up the reuse.
+    and peak memory is two chunks whatever the batch size. Results equal :func:`plan_paths`.
+    A yielded Config is overwritten two chunks later unless it is still referenced then (its
+    buffers are then kept and new ones are allocated); copy it (``np.array``) to keep it
+    without holding up the reuse.
     """
     if num_samples < 2:
         raise ValueError(f"num_samples must be >= 2, got {num_samples}")
@@ -461,6 +464,11 @@ def plan_paths_chunked(start: Config, goal: Config, num_samples: int = 129, n_ci
 
 def _chunks(arrays, chunk, num_samples, n_circles, route) -> Iterator[Config]:
     size = len(arrays[0])
+    if size <= chunk:                   # one chunk: nothing to reuse, no buffers to set up
+        out = _plan_paths_jit(Config(*arrays[:2]), Config(*arrays[2:]), num_samples=num_samples,
+                              n_circles=n_circles, route=route)
+        yield Config(np.asarray(out.circle), np.asarray(out.angle))
+        return
     shape = (chunk, num_samples, 2)
     # Two output buffers in turn: while a consumer's loop still holds chunk i − 1, chunk i
     # overwrites the buffers of chunk i − 2.

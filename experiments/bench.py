@@ -122,7 +122,7 @@ def _worker(task: str, arg: dict) -> dict:
         _analyze.analyze_pairs(start, goal, progress=False)
         first = time.perf_counter() - t0
         steady = float("inf")
-        for _ in range(2):                                   # best of two steady runs
+        for _ in range(3):                                 # best of three steady runs
             t0 = time.perf_counter()
             result = _analyze.analyze_pairs(start, goal, progress=False)
             steady = min(steady, time.perf_counter() - t0)

@@ -85,6 +85,13 @@ def test_status_and_validate_name_the_reason_and_index(circle, angle, code, mess
         wj.validate(wj.Config.of(circle, angle))
 
 
+def test_validate_message_also_writes_the_entry_as_text():
+    # Circle indices count from 0 in arrays and from 1 in 'A=c:θ' text (the CLI's input).
+    with pytest.raises(ValueError, match=r"circle=\[0, 3\].*\(A=1:0\.1,B=4:0\.2\)$") as err:
+        wj.validate(wj.Config.of([0, 3], [0.1, 0.2]), 3, "goal")
+    assert "indices 0 … 2, written 1 … 3" in str(err.value)
+
+
 def test_validate_checks_container_dtype_and_shape():
     with pytest.raises(TypeError, match="Config"):
         wj.validate((0, 1))

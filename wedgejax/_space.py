@@ -207,8 +207,11 @@ def validate(cfg: Config, n_circles: int = 3, name: str = "cfg") -> Config:
         where = f"{name}[{', '.join(map(str, index))}]" if index else name
         reason = Status.MESSAGES[int(codes[index])]
         if codes[index] == Status.CIRCLE_RANGE:
-            reason += f" (n_circles={n_circles}, circles are 0 … {n_circles - 1})"
-        detail = f"circle={circle[index].tolist()}, angle={angle[index].tolist()}"
+            reason += (f" (n_circles={n_circles}: circle indices 0 … {n_circles - 1}, "
+                       f"written 1 … {n_circles} in 'A=c:θ' text)")
+        text = f"A={circle[index][0] + 1}:{angle[index][0]:.6g},B={circle[index][1] + 1}:" \
+               f"{angle[index][1]:.6g}"
+        detail = f"circle={circle[index].tolist()}, angle={angle[index].tolist()} ({text})"
         more = f" ({len(bad)} invalid in total)" if len(bad) > 1 else ""
         raise ValueError(f"invalid configuration {where}: {reason}; {detail}{more}")
     return cfg

@@ -394,6 +394,8 @@ def main(argv=None) -> dict:
               "seconds": time.perf_counter() - t_start}
     args.out.parent.mkdir(parents=True, exist_ok=True)
     args.out.write_text(json.dumps(result, indent=2))
+    if not quick:
+        append_history(result, wj, args.out.with_name("bench_history.jsonl"))
     plot(result, args.figure)
     report(result)
     print(f"wrote {args.out} and {args.figure} ({result['seconds']:.0f} s)")
@@ -401,6 +403,28 @@ def main(argv=None) -> dict:
     print(f"headline: wedgejax / NumPy at N = {h['pairs']:.0e}, K = 129: "
           f"{h['wedgejax_over_numpy']:.1f}x")
     return result
+
+
+def append_history(result: dict, headline_row: dict, path: Path) -> None:
+    """One line per full run (date, commit, load, headline numbers): this machine's throughput
+    drifts by tens of percent between runs minutes apart, so single runs are kept side by side."""
+    try:
+        commit = subprocess.run(["git", "-C", str(ROOT), "rev-parse", "--short", "HEAD"],
+                                capture_output=True, text=True, check=True).stdout.strip()
+    except (OSError, subprocess.CalledProcessError):
+        commit = None
+    line = {"date": result["machine"]["date"], "commit": commit,
+            "loadavg_1_5_15": result["machine"]["loadavg_1_5_15"],
+            "pairs_per_s_1e6_129": headline_row["pairs_per_s"],
+            "wedgejax_over_numpy": result["headline"]["wedgejax_over_numpy"],
+            "wedgejax_over_python": result["headline"]["wedgejax_over_python"],
+            "first_plan_warm_cache_s": result["compile"]["first_plan_warm_cache_s"],
+            "analyzer_pairs_per_s": {str(a["devices"]): a["pairs_per_s"]
+                                     for a in result["analyzer"]},
+            "floor_gb_per_s": result["bandwidth"]["2_thread_gb_per_s"],
+            "ratio_to_floor": result["bandwidth"]["ratio_to_floor"]}
+    with path.open("a") as f:
+        f.write(json.dumps(line) + "\n")
 
 
 def report(result: dict) -> None:

@@ -133,8 +133,7 @@ def _sample(circle, seg_start, seg_end, code, num_samples: int):
     for j in range(lengths.shape[1] - 1):           # segments (but the last) ending ≤ s
         idx += cum_end[:, j:j + 1] <= s
     seg_len = np.take_along_axis(lengths, idx, 1)
-    cum_begin = np.concatenate([np.zeros_like(cum_end[:, :1]), cum_end[:, :-1]], -1)
-    seg_begin = np.take_along_axis(cum_begin, idx, 1)                       # = threshold
+    seg_begin = np.take_along_axis(cum_end - lengths, idx, 1)
     with np.errstate(divide="ignore", invalid="ignore"):
         frac = np.where(seg_len > 0, (s - seg_begin) / seg_len, 0)
     frac = np.clip(frac, 0, 1).astype(seg_start.dtype)[..., None]

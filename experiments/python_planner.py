@@ -139,7 +139,7 @@ def plan_path(start_circle, start_angle, goal_circle, goal_angle, num_samples: i
         while j < len(segs) - 1 and cum_end[j] <= s:
             j += 1
         c, a0, a1 = segs[j]
-        begin = cum_end[j - 1] if j else 0.0                  # the threshold s passed
+        begin = cum_end[j] - lengths[j]
         frac = min(max((s - begin) / lengths[j], 0.0), 1.0) if lengths[j] > 0 else 0.0
         circles.append(c)
         angles.append(tuple((x + frac * (y - x)) % 1.0 for x, y in zip(a0, a1, strict=True)))

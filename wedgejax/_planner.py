@@ -315,8 +315,7 @@ def _evaluate_segments(segments: list[Segment], valid: Bool[Array, "*batch"],
 
     The sample at arc length s = t·L lies on segment ``j`` = the number of segments (but the
     last) that end at or before s, so zero-length segments are skipped, at the fraction
-    (s − begin_j) / length_j of it; begin_j is the very threshold s passed to reach segment j,
-    so the fraction is never negative. ``j`` is never formed: one select per segment boundary
+    (s − begin_j) / length_j of it. ``j`` is never formed: one select per segment boundary
     picks that segment's data, elementwise in (pair, sample), so XLA fuses the whole chain into
     one vectorized loop per output (a gather per sample does not vectorize on CPU). Each
     segment's length enters as its reciprocal (0 for a segment of length 0), which keeps
@@ -341,16 +340,15 @@ def _evaluate_segments(segments: list[Segment], valid: Bool[Array, "*batch"],
     cum_end = list(itertools.accumulate(lengths))
     s = (t * cum_end[-1][..., None])[..., None]                      # (*b, K, 1)
     circles, a0, a1 = packed(segments[0][0]), pair(segments[0][1]), pair(segments[0][2])
-    inv_len, begin = scalar(reciprocal(lengths[0])), jnp.zeros_like(scalar(cum_end[0]))
+    inv_len, begin = scalar(reciprocal(lengths[0])), scalar(cum_end[0] - lengths[0])
     for k in range(1, len(segments)):
-        threshold = scalar(cum_end[k - 1])
-        on = threshold <= s                                          # s is past segment k − 1
+        on = scalar(cum_end[k - 1]) <= s                             # s is past segment k − 1
         c_k, a0_k, a1_k = segments[k]
         circles = jnp.where(on, packed(c_k), circles)
         a0, a1 = jnp.where(on, pair(a0_k), a0), jnp.where(on, pair(a1_k), a1)
         inv_len = jnp.where(on, scalar(reciprocal(lengths[k])), inv_len)
-        begin = jnp.where(on, threshold, begin)
-    frac = jnp.clip((s - begin) * inv_len, 0.0, 1.0)                 # 0 on a zero-length path
+        begin = jnp.where(on, scalar(cum_end[k] - lengths[k]), begin)
+    frac = jnp.clip(jnp.where(inv_len > 0, (s - begin) * inv_len, 0.0), 0.0, 1.0)
     angle = a0 + frac * (a1 - a0)
     angle = angle - jnp.floor(angle)                                 # mod 1 (angle ∈ [0, 1])
     c_first, a_first, _ = segments[0]

@@ -102,17 +102,20 @@ def _worker(task: str, arg: dict) -> dict:
         next(plan_paths_chunked(start, goal, arg["num_samples"], chunk=arg["chunk"],
                                 check=False))                 # compile
         before, peak = rss_mib(), 0.0
-        t0, checksum = time.perf_counter(), 0.0
+        t0, checksum, invalid = time.perf_counter(), 0.0, 0
         for c in plan_paths_chunked(start, goal, arg["num_samples"], chunk=arg["chunk"],
                                     check=False):
-            checksum += float(c.angle[:, -1, 0].sum())      # touch every chunk
+            last = c.angle[:, -1, 0]                        # touch every chunk
+            checksum += float(np.nansum(last))
+            invalid += int(np.isnan(last).sum())            # random collisions: NaN paths
             peak = max(peak, rss_mib())
         seconds = time.perf_counter() - t0
         inputs = sum(x.nbytes for x in pairs.values()) / 2**20
         return {"pairs": arg["pairs"], "input_numpy_mib": inputs, "rss_before_mib": before,
                 "rss_peak_streaming_mib": peak, "streaming_overhead_mib": peak - before,
                 "maxrss_mib": maxrss_mib(), "seconds": seconds,
-                "pairs_per_s": arg["pairs"] / seconds, "checksum": checksum}
+                "pairs_per_s": arg["pairs"] / seconds, "checksum": checksum,
+                "invalid_pairs": invalid}
     if task == "analyzer":
         from wedgejax import _analyze
         pairs = random_pairs(arg["pairs"], seed=3)

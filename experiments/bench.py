@@ -44,17 +44,12 @@ from bench_planner import (
     random_pairs,
 )
 
+from wedgejax import default_chunk
+
 FIGURES = ROOT / "figures"
 SIZES, SAMPLES = (10**4, 10**5, 10**6), (33, 129, 513)
 ENTRY_POINTS = ("plan", "plan_paths", "sample", "domain", "path_at")
 HEADLINE = (10**6, 129)
-
-
-def chunk_for(num_samples: int) -> int:
-    """Pairs per chunk: the chunked API's default (:func:`wedgejax.default_chunk`)."""
-    from wedgejax import default_chunk
-
-    return default_chunk(num_samples)
 
 
 # -- subprocess workers (fresh interpreters: float64 mode, cold compiles, caches, devices) --------
@@ -72,7 +67,7 @@ def _worker(task: str, arg: dict) -> dict:
         for n in arg["sizes"]:
             pairs = random_pairs(n)
             for k in arg["samples"]:
-                rows.append(bench_wedgejax(pairs, k, chunk_for(k), arg["repeats"],
+                rows.append(bench_wedgejax(pairs, k, default_chunk(k), arg["repeats"],
                                            dtype=np.float64))
         pairs = {k: v[:arg["python_pairs"]] for k, v in random_pairs(arg["check_pairs"]).items()}
         start, goal = (Config(jnp.asarray(pairs[c]), jnp.asarray(pairs[a], jnp.float64))
@@ -335,8 +330,8 @@ def main(argv=None) -> dict:
     for n in sizes:
         pairs = random_pairs(n)
         for k in samples:
-            rows.append(bench_wedgejax(pairs, k, chunk_for(k), repeats))
-            rows.append(bench_numpy(pairs, k, chunk_for(k)))
+            rows.append(bench_wedgejax(pairs, k, default_chunk(k), repeats))
+            rows.append(bench_numpy(pairs, k, default_chunk(k)))
     python_rows = [bench_python(random_pairs(python_pairs), k, python_pairs) for k in samples]
     rows += python_rows
     check_pairs = min(10**4, max(sizes))
@@ -363,7 +358,8 @@ def main(argv=None) -> dict:
                     cache_entries=len(list(cache_dir.glob("*"))))
 
     # 3. bounded memory through the chunked API.
-    memory = [run_worker("memory", {"pairs": n, "num_samples": 129, "chunk": chunk_for(129)})
+    memory = [run_worker("memory", {"pairs": n, "num_samples": 129,
+                                    "chunk": default_chunk(129)})
               for n in stream_sizes]
 
     # 4. the analyzer on one and two CPU devices.

@@ -443,7 +443,8 @@ def plan_paths_chunked(start: Config, goal: Config, num_samples: int = 129, n_ci
     batch (``n = chunk``, default :func:`default_chunk`, but for the last one). Every chunk
     runs the same compiled kernel (the last one is padded), which writes into the donated
     output buffers of the chunk before the previous one: no fresh memory is paged in per chunk,
-    and peak memory is two chunks whatever the batch size. Results equal :func:`plan_paths`.
+    and peak memory is two chunks whatever the batch size (a batch that fits in one chunk is
+    planned by one plain call). Results equal :func:`plan_paths`.
     A yielded Config is overwritten two chunks later unless it is still referenced then (its
     buffers are then kept and new ones are allocated); copy it (``np.array``) to keep it
     without holding up the reuse.

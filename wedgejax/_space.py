@@ -86,8 +86,13 @@ class Config:
     def __str__(self) -> str:
         if self.shape:
             return f"Config(batch shape {self.shape})"
-        (ca, cb), (ta, tb) = np.asarray(self.circle), np.asarray(self.angle)
-        return f"A={ca + 1}:{ta:.4g},B={cb + 1}:{tb:.4g}"
+        return _text(np.asarray(self.circle), np.asarray(self.angle))
+
+
+def _text(circle, angle, digits: int = 4) -> str:
+    """One configuration as ``A=c:θ,B=c:θ`` text, circles numbered from 1 (:meth:`Config.parse`)."""
+    (ca, cb), (ta, tb) = circle, angle
+    return f"A={ca + 1}:{ta:.{digits}g},B={cb + 1}:{tb:.{digits}g}"
 
 
 def vertex_distance(angle: Scalar) -> Scalar:
@@ -199,19 +204,17 @@ def validate(cfg: Config, n_circles: int = 3, name: str = "cfg") -> Config:
             f"got {circle.shape} and {angle.shape}"
         )
     # One compiled kernel (cached, also by the persistent compilation cache), not op by op.
-    codes = np.asarray(_status_jit(Config(jnp.asarray(circle), jnp.asarray(angle)),
-                                   n_circles=int(n_circles)))
+    codes = np.asarray(_status_jit(Config(circle, angle), n_circles=int(n_circles)))
     bad = np.argwhere(codes != Status.OK)
-    if np.any(codes != Status.OK):
+    if len(bad):
         index = tuple(int(i) for i in bad[0]) if codes.ndim else ()
         where = f"{name}[{', '.join(map(str, index))}]" if index else name
         reason = Status.MESSAGES[int(codes[index])]
         if codes[index] == Status.CIRCLE_RANGE:
             reason += (f" (n_circles={n_circles}: circle indices 0 … {n_circles - 1}, "
                        f"written 1 … {n_circles} in 'A=c:θ' text)")
-        text = f"A={circle[index][0] + 1}:{angle[index][0]:.6g},B={circle[index][1] + 1}:" \
-               f"{angle[index][1]:.6g}"
-        detail = f"circle={circle[index].tolist()}, angle={angle[index].tolist()} ({text})"
+        detail = (f"circle={circle[index].tolist()}, angle={angle[index].tolist()} "
+                  f"({_text(circle[index], angle[index], digits=6)})")
         more = f" ({len(bad)} invalid in total)" if len(bad) > 1 else ""
         raise ValueError(f"invalid configuration {where}: {reason}; {detail}{more}")
     return cfg

@@ -36,7 +36,7 @@ import numpy as np
 
 from ._network import CROSS, DIAGONAL, NODE, ROUTES, classify, network, routes
 from ._retract import retract, same_circle
-from ._space import Config, Status, status, validate
+from ._space import Config, Status, safe_divide, status, validate
 from ._types import Array, Bool, Float, Int
 
 __all__ = [
@@ -331,22 +331,18 @@ def _evaluate_segments(segments: list[Segment], valid: Bool[Array, "*batch"],
     def packed(circle):                                              # (*b, 2) → (*b, 1, 1)
         return scalar(circle[..., 0] | (circle[..., 1] << 16))
 
-    def reciprocal(length):                                          # double-where: NaN-safe
-        positive = length > 0
-        return jnp.where(positive, 1.0 / jnp.where(positive, length, 1.0), 0.0)
-
     lengths = [jnp.abs(e[..., 0] - a[..., 0]) + jnp.abs(e[..., 1] - a[..., 1])
                for _, a, e in segments]
     cum_end = list(itertools.accumulate(lengths))
     s = (t * cum_end[-1][..., None])[..., None]                      # (*b, K, 1)
     circles, a0, a1 = packed(segments[0][0]), pair(segments[0][1]), pair(segments[0][2])
-    inv_len, begin = scalar(reciprocal(lengths[0])), scalar(cum_end[0] - lengths[0])
+    inv_len, begin = scalar(safe_divide(1.0, lengths[0])), scalar(cum_end[0] - lengths[0])
     for k in range(1, len(segments)):
         on = scalar(cum_end[k - 1]) <= s                             # s is past segment k − 1
         c_k, a0_k, a1_k = segments[k]
         circles = jnp.where(on, packed(c_k), circles)
         a0, a1 = jnp.where(on, pair(a0_k), a0), jnp.where(on, pair(a1_k), a1)
-        inv_len = jnp.where(on, scalar(reciprocal(lengths[k])), inv_len)
+        inv_len = jnp.where(on, scalar(safe_divide(1.0, lengths[k])), inv_len)
         begin = jnp.where(on, scalar(cum_end[k] - lengths[k]), begin)
     frac = jnp.clip(jnp.where(inv_len > 0, (s - begin) * inv_len, 0.0), 0.0, 1.0)
     angle = a0 + frac * (a1 - a0)

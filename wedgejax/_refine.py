@@ -55,7 +55,7 @@ import numpy as np
 import optax
 
 from ._differentiable import travelled_length
-from ._space import Config, Status, status
+from ._space import Config, Status, safe_divide, status
 from ._types import Array, Float, Int
 
 __all__ = ["Refined", "RefineStatus", "refine", "path_clearance", "is_regular", "lift", "Lift"]
@@ -147,12 +147,6 @@ def _parts(lf: Lift) -> tuple[Array, Array]:
     return jnp.abs(q0), jnp.abs(q1)
 
 
-def _safe_div(num: Array, den: Array) -> Array:
-    """num / den where den ≠ 0, else 0 (double-where: finite gradients)."""
-    ok = den != 0
-    return jnp.where(ok, num / jnp.where(ok, den, 1.0), 0.0)
-
-
 def _piece_clearance(lf: Lift) -> Float[Array, "*b P"]:
     """Exact minimum separation over each piece (module docstring): ``(*b, K−1)``."""
     u0, u1 = lf.u[..., :-1, :], lf.u[..., 1:, :]
@@ -161,8 +155,8 @@ def _piece_clearance(lf: Lift) -> Float[Array, "*b P"]:
     ell = p0 + p1
     # Each robot is at v at most once inside a piece: a switching robot at s = p0/ℓ, a robot on
     # one circle where u passes the integer nearest its midpoint (its part is at most ½ long).
-    s_switch = _safe_div(p0, ell)
-    s_cross = _safe_div(jnp.round(0.5 * (u0 + u1)) - u0, u1 - u0)
+    s_switch = safe_divide(p0, ell)
+    s_cross = safe_divide(jnp.round(0.5 * (u0 + u1)) - u0, u1 - u0)
     crosses = (s_cross >= 0) & (s_cross <= 1)
     s_v = jnp.where(lf.switch, s_switch, jnp.where(crosses, s_cross, 0.0))
     lo, hi = jnp.min(s_v, axis=-1), jnp.max(s_v, axis=-1)

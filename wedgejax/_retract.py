@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import jax.numpy as jnp
 
-from ._space import Config, vertex_distance
+from ._space import Config, safe_divide, vertex_distance
 from ._types import Array, Bool, Float
 
 __all__ = ["homotopy", "retract", "same_circle"]
@@ -43,9 +43,8 @@ def _arms(cfg: Config) -> tuple[Array, Array, Array, Array, Array]:
     alpha = jnp.where(same, alpha_same, alpha_diff)
     beta = jnp.where(same, beta_same, beta_diff)
     denom = jnp.where(same, alpha + beta, jnp.maximum(alpha, beta))
-    # Valid configurations have denom > 0; the double-where keeps gradients finite otherwise.
-    safe = denom > 0
-    lam = jnp.where(safe, 0.5 / jnp.where(safe, denom, 1.0), 1.0)
+    # Valid configurations have denom > 0 (distances to v); at denom = 0, λ = 1 (no scaling).
+    lam = safe_divide(0.5, denom, default=1.0)
     a_first = jnp.where(same, a_below, ta <= 0.5)
     b_first = jnp.where(same, ~a_below, tb <= 0.5)
     return alpha, beta, lam, a_first, b_first

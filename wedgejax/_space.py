@@ -95,6 +95,13 @@ def _text(circle, angle, digits: int = 4) -> str:
     return f"A={ca + 1}:{ta:.{digits}g},B={cb + 1}:{tb:.{digits}g}"
 
 
+def safe_divide(num, den, default: float = 0.0):
+    """``num / den`` where ``den ≠ 0``, else ``default``; the double-where keeps the gradient
+    finite (0) on the excluded branch."""
+    ok = den != 0
+    return jnp.where(ok, num / jnp.where(ok, den, 1.0), default)
+
+
 def vertex_distance(angle: Scalar) -> Scalar:
     """δ(θ) = min(θ, 1 − θ): geodesic distance from a point at angle θ to the vertex v."""
     return jnp.minimum(angle, 1.0 - angle)

@@ -27,8 +27,11 @@ from wedgejax._analyze import (
     AnalysisResult,
     Directions,
     _move,
+    _perturb_jit,
+    _twins,
     analyze_pairs,
     jump,
+    make_directions,
     run_analysis,
     summarize,
 )
@@ -287,6 +290,63 @@ def test_chunks_and_offsets_equal_one_run() -> None:
     assert not np.array_equal(whole.jump, other.jump)
 
 
+# -- each distinct perturbed pair is planned once --------------------------------------------------
+
+def test_twin_moves_differ_only_in_circle() -> None:
+    dirs = make_directions(jax.random.PRNGKey(3), num_random=4)
+    twins = _twins(4, (True, True), AXIS_CIRCLES)
+    step, circle = np.asarray(dirs.step), np.asarray(dirs.circle)
+    assert twins.shape == (step.shape[0],)
+    paired = np.flatnonzero(twins >= 0)
+    assert len(paired) == 8 * (AXIS_CIRCLES - 1)      # 2 endpoints × 2 robots × 2 signs
+    assert np.all(twins[paired] < paired) and np.all(twins[twins[paired]] == -1)
+    for d in paired:
+        t = twins[d]
+        np.testing.assert_array_equal(step[d], step[t])
+        moved = step[d] != 0
+        assert moved.sum() == 1 and np.all(circle[d][moved] != circle[t][moved])
+
+
+def test_generic_pairs_plan_each_distinct_pair_once() -> None:
+    """Off v the axis moves onto the second circle repeat the first: 25 of 41 rows a pair."""
+    s, g = random_pairs(CHUNK, 5)
+    s, g = (Config(c.circle, 0.01 + 0.98 * c.angle) for c in (s, g))      # all robots off v
+    starts, _, target, base, needed, ok, _ = _perturb_jit(
+        s, g, jnp.arange(CHUNK, dtype=jnp.uint32), jax.random.PRNGKey(0), jnp.asarray(DELTAS),
+        None, num_random=4, perturb=(True, True), restricted=False, n_circles=3,
+        axis_circles=AXIS_CIRCLES, groups=1, reserve=CHUNK)
+    assert int(needed[0]) == 0                       # no twin move lands elsewhere
+    assert starts.shape == (CHUNK * 25 + CHUNK,)     # fixed rows, then the reserve
+    target, base = np.asarray(target)[0], np.asarray(base)[0]
+    without_twin = _twins(4, (True, True), AXIS_CIRCLES) < 0
+    assert np.sum(target >= 0) == np.sum(np.asarray(ok)[:, :, without_twin])
+    assert np.all(target[CHUNK * 25:] == -1)         # the unused reserve counts for nothing
+    np.testing.assert_array_equal(base[:CHUNK * 25], np.arange(CHUNK * 25) // 25 * 25)
+    assert np.all(target[base[:CHUNK * 25]] == -1)   # each pair's base row is its own
+
+
+@pytest.mark.parametrize("restricted", [False, True])
+def test_skipping_repeated_pairs_leaves_jumps_unchanged(restricted: bool) -> None:
+    """Planned packed (a chunk of j-point preimages overflows the reserve and is planned
+    again), J equals planning every direction: the same directions given explicitly."""
+    kinds = ("U", "W", "V") if restricted else ("random", "vertex", "random")
+    parts = [random_pairs(CHUNK, 7) if k == "random" else targeted_pairs(k, CHUNK, 8 + i)
+             for i, k in enumerate(kinds)]
+    s = Config.of(np.concatenate([p[0].circle for p in parts]),
+                  np.concatenate([p[0].angle for p in parts]))
+    g = Config.of(np.concatenate([p[1].circle for p in parts]),
+                  np.concatenate([p[1].angle for p in parts]))
+    packed = np.asarray(jump(s, g, DELTAS, 4, key=9, restricted=restricted, chunk_size=CHUNK))
+    assert np.isfinite(packed).mean() > 0.9
+    # Every pair of the middle chunk (the one that overflows), a few of the others.
+    for i in [*range(0, CHUNK, 16), *range(CHUNK, 2 * CHUNK), *range(2 * CHUNK, 3 * CHUNK, 16)]:
+        dirs = make_directions(jax.random.fold_in(jax.random.PRNGKey(9), i), num_random=4,
+                               dtype=s.angle.dtype)
+        one = np.asarray(jump(s[i], g[i], DELTAS, dirs, restricted=restricted,
+                              chunk_size=CHUNK))
+        np.testing.assert_array_equal(one, packed[i], err_msg=f"pair {i}")
+
+
 _SHARDED = textwrap.dedent("""
     import sys, numpy as np, jax
     jax.config.update("jax_enable_x64", {x64})
@@ -369,6 +429,6 @@ def test_run_analysis_is_deterministic(small_run, tmp_path) -> None:
     again = run_analysis(tmp_path, resolution=8, pairs=NUM, seed=1, targeted=NUM,
                          chunk_size=CHUNK, progress=False, maps=False)
     volatile = ("timings", "pairs_per_second", "random_pairs_per_second",
-                "random_paths_per_second", "maps")
+                "random_directions_per_second", "maps")
     strip = {k: v for k, v in summary.items() if k not in volatile}
     assert {k: v for k, v in again.items() if k not in volatile} == strip

@@ -80,9 +80,10 @@ NUM_SAMPLES = 65
 
 CHUNK_SIZE = 256
 """Default pairs per chunk (rounded up to a multiple of the device count). With 20 directions
-and 2 sizes a chunk plans 41 × 256 paths: about 11 MB of sampled paths at K = 65. Measured on
-2 cores, 256 ran 1.3–1.4× faster than 1024 (44 MB): output buffers above glibc's 32 MB mmap
-threshold are mapped afresh, and page-faulted in, on every call."""
+and 2 sizes a chunk of generic pairs plans 26 × 256 paths (41 × 256 at most): 7–11 MB of
+sampled paths at K = 65. Measured on 2 cores, 256 ran 1.3–1.4× faster than 1024 when a chunk
+planned 41 paths a pair (44 MB): output buffers above glibc's 32 MB mmap threshold are mapped
+afresh, and page-faulted in, on every call."""
 
 GENERIC, JPOINT, CROSS_CENTER = 0, 1, 2
 """Kinds of an endpoint: not a node point, a j-point preimage (exactly one robot at v), a
@@ -122,6 +123,20 @@ AXIS_CIRCLES = 2
 
 def _num_directions(num_random: int, perturb: tuple[bool, bool], axis_circles: int) -> int:
     return 4 * axis_circles * sum(perturb) + num_random
+
+
+def _twins(num_random: int, perturb: tuple[bool, bool], axis_circles: int) -> np.ndarray:
+    """For each direction of :func:`make_directions`, the axis move that differs from it only
+    in its circle (the same robot and sign, on the first circle), or −1.
+
+    Such a move lands on the same configuration unless the robot leaves or crosses v.
+    """
+    twins = []
+    for robot in range(2 * sum(perturb)):                   # the order of make_directions
+        for k in range(axis_circles):
+            for sign in range(2):
+                twins.append(2 * axis_circles * robot + sign if k else -1)
+    return np.asarray(twins + [-1] * num_random, np.int32)
 
 
 def make_directions(key, num_random: int = 4, n_circles: int = 3,
@@ -232,17 +247,32 @@ def _move(cfg: Config, step, circle, delta, kind, restricted: bool, q: float):
 
 
 # -- the kernel ----------------------------------------------------------------------------------
-# Three jitted stages per chunk: perturb (the C·(1 + nd·D) pairs to plan), plan (``paths_fn``),
-# compare (jumps and verdicts). The planner's sampled paths are materialized between stages:
-# fused into its consumers on XLA:CPU they were several times slower to compute.
+# Three jitted stages per chunk: perturb (the pairs to plan), plan (``paths_fn``), compare (jumps
+# and verdicts). The planner's sampled paths are materialized between stages: fused into its
+# consumers on XLA:CPU they were several times slower to compute.
+#
+# Repeated pairs are not planned twice. An axis move onto a second circle lands exactly where
+# its twin on the first circle does (:func:`_twins`) unless the robot leaves or crosses v, so
+# each pair plans its base and every direction without a twin in fixed rows, and only the twin
+# moves that land elsewhere (and count) go, packed, into a reserve of one row a pair (per device
+# group, so packing needs no communication). With the default directions a generic pair plans
+# 25 paths instead of 41. A chunk that needs more reserve is planned again with room for every
+# twin. Skipping an exact repeat leaves J unchanged bit for bit: J is a maximum over directions.
 
 def _perturb(start: Config, goal: Config, index, key, deltas, explicit: Directions | None, *,
              num_random: int, perturb: tuple[bool, bool], restricted: bool, n_circles: int,
-             axis_circles: int):
+             axis_circles: int, groups: int, reserve: int):
     """Stage 1: the pairs to plan — each base pair, then its moved copies ``(nd, D)``.
 
-    Returns ``(starts, goals, ok, kinds)``: flat Configs ``(C·(1 + nd·D), 2)``, ``ok``
-    ``(C, nd, D)`` for the directions that count, ``kinds`` ``(C, 2)``.
+    The C pairs of the chunk form ``groups`` consecutive groups (one per device). A group's
+    rows are its pairs' fixed rows (the base, then the directions without a twin at each δ),
+    then ``reserve`` rows holding, in order, its twin moves that are planned (padded with
+    copies of its first twin move, which count for nothing). Returns ``(starts, goals, target, base, needed, ok, kinds)``: flat
+    Configs ``(G·rows, 2)`` to plan; per group ``target`` ``(G, rows)``, the entry ``pair·nd
+    + j`` of J(δ_j) a row's path counts for (−1: a base, padding, or a direction that does not
+    count); ``base`` ``(G, rows)`` the row of that pair's base path; ``needed`` ``(G,)`` the
+    reserve rows the group needs (more than ``reserve``: plan the chunk again with more);
+    ``ok`` ``(C, nd, D)`` the directions that count, ``kinds`` ``(C, 2)``.
     """
     dtype = start.angle.dtype
     c = start.shape[0]
@@ -252,14 +282,16 @@ def _perturb(start: Config, goal: Config, index, key, deltas, explicit: Directio
         dirs = jax.vmap(functools.partial(make_directions, num_random=num_random,
                                           n_circles=n_circles, perturb=perturb, dtype=dtype,
                                           axis_circles=axis_circles))(keys)
+        twins = _twins(num_random, perturb, axis_circles)
     else:
         dirs = jax.tree_util.tree_map(lambda x: jnp.broadcast_to(x, (c, *x.shape[-3:])),
                                       explicit)
+        twins = np.full(explicit.step.shape[-3], -1, np.int32)
     kinds = jnp.stack([_endpoint_kind(start, n_circles), _endpoint_kind(goal, n_circles)], -1)
     at_v = jnp.stack([start.angle == 0, goal.angle == 0], 1)
     step = _restrict(dirs.step, kinds, at_v) if restricted else dirs.step
     step = step.astype(dtype) * jnp.asarray(perturb, dtype)[:, None]
-    m = deltas.shape[0] * step.shape[-3]
+    nd = deltas.shape[0]
     q = float(jnp.finfo(dtype).eps)
 
     def move(cfg: Config, e: int):
@@ -275,27 +307,81 @@ def _perturb(start: Config, goal: Config, index, key, deltas, explicit: Directio
         ok &= domain(ps, pg, n_circles, check=False) \
             == domain(start, goal, n_circles, check=False)[:, None, None]
 
-    def flat(base: Config, moved: Config) -> Config:
-        return Config(
-            jnp.concatenate([base.circle[:, None], moved.circle.reshape(c, m, 2)], 1
-                            ).reshape(-1, 2),
-            jnp.concatenate([base.angle[:, None], moved.angle.reshape(c, m, 2)], 1
-                            ).reshape(-1, 2))
+    fixed, twin_moves = np.flatnonzero(twins < 0), np.flatnonzero(twins >= 0)
+    twin = twins[twin_moves]
 
-    return flat(start, ps), flat(goal, pg), ok, kinds
+    def same(x):                                                      # (C, nd, D, 2) → (…, T)
+        return jnp.all(x[:, :, twin_moves] == x[:, :, twin], -1)
+
+    planned = ok[:, :, twin_moves] & ~(ok[:, :, twin] & same(ps.circle) & same(ps.angle)
+                                       & same(pg.circle) & same(pg.angle))
+    width = 1 + nd * len(fixed)                                       # fixed rows of a pair
+    per_group = c // groups
+    pair = jnp.arange(c, dtype=jnp.int32) % per_group                 # index in its group
+    entry = pair[:, None, None] * nd + jnp.arange(nd, dtype=jnp.int32)[:, None]  # (C, nd, 1)
+    fixed_target = jnp.concatenate([jnp.full((c, 1), -1, jnp.int32),
+                                    jnp.where(ok[:, :, fixed], entry, -1).reshape(c, -1)], 1)
+    twin_target = jnp.where(planned, entry, -1).reshape(c, -1)        # (C, nd·T)
+
+    def fixed_rows(base: Config, moved: Config) -> Config:           # (C, width, 2)
+        return Config(*(jnp.concatenate([b[:, None], m[:, :, fixed].reshape(c, -1, 2)], 1)
+                        for b, m in ((base.circle, moved.circle), (base.angle, moved.angle))))
+
+    def twin_rows(moved: Config) -> Config:                          # (C, nd·T, 2)
+        return Config(moved.circle[:, :, twin_moves].reshape(c, -1, 2),
+                      moved.angle[:, :, twin_moves].reshape(c, -1, 2))
+
+    def pack(fixed_s: Config, fixed_g: Config, twin_s: Config, twin_g: Config, fixed_target,
+             twin_target):
+        """One group: its fixed rows, then its planned twin rows packed into the reserve."""
+        flat_target = twin_target.reshape(-1)
+        kept = flat_target >= 0
+        place = jnp.where(kept, jnp.cumsum(kept) - 1, reserve)        # reserve: dropped
+        source = jnp.full((reserve,), -1, jnp.int32).at[place].set(
+            jnp.arange(flat_target.size, dtype=jnp.int32), mode="drop")
+        take = jnp.maximum(source, 0)                                 # padding: row 0
+
+        def rows(fixed: Config, twin: Config) -> Config:
+            return Config(*(jnp.concatenate([f.reshape(-1, 2), t.reshape(-1, 2)[take]])
+                            for f, t in ((fixed.circle, twin.circle),
+                                         (fixed.angle, twin.angle))))
+
+        target = jnp.concatenate([fixed_target.reshape(-1),
+                                  jnp.where(source >= 0, flat_target[take], -1)])
+        base = jnp.concatenate([jnp.repeat(jnp.arange(per_group, dtype=jnp.int32) * width,
+                                           width),
+                                take // twin_target.shape[-1] * width])
+        return rows(fixed_s, twin_s), rows(fixed_g, twin_g), target, base, \
+            jnp.sum(kept).astype(jnp.int32)
+
+    def group(x):
+        return x.reshape(groups, per_group, *x.shape[1:])
+
+    s_rows, g_rows, target, base, needed = jax.vmap(pack)(*jax.tree_util.tree_map(group, (
+        fixed_rows(start, ps), fixed_rows(goal, pg), twin_rows(ps), twin_rows(pg), fixed_target,
+        twin_target)))
+    flat = jax.tree_util.tree_map(lambda x: x.reshape(-1, 2), (s_rows, g_rows))
+    return (*flat, target, base, needed, ok, kinds)
 
 
-def _compare(start: Config, goal: Config, paths: Config, ok, kinds, deltas, *,
+def _compare(start: Config, goal: Config, paths: Config, target, base, ok, kinds, deltas, *,
              perturb: tuple[bool, bool], n_circles: int) -> dict[str, Array]:
     """Stage 3: J at each δ, the verdict and the predicted set for a chunk ``(C,)``."""
-    c, (nd, nd_dirs) = start.shape[0], ok.shape[1:]
+    c, nd = start.shape[0], ok.shape[1]
+    groups, rows = target.shape
     deltas = deltas.astype(start.angle.dtype)
     k = paths.angle.shape[-2]
-    paths = Config(paths.circle.reshape(c, -1, k, 2), paths.angle.reshape(c, -1, k, 2))
-    base_path = Config(paths.circle[:, :1], paths.angle[:, :1])
-    moved_path = Config(paths.circle[:, 1:], paths.angle[:, 1:])
-    dist = jnp.max(config_distance(base_path, moved_path), axis=-1).reshape(c, nd, nd_dirs)
-    jumps = jnp.max(jnp.where(ok, dist, -jnp.inf), axis=-1)           # (C, nd); NaN propagates
+    paths = Config(paths.circle.reshape(groups, rows, k, 2),
+                   paths.angle.reshape(groups, rows, k, 2))
+    size = c // groups * nd
+
+    def group_jumps(paths: Config, target, base):
+        base_path = Config(paths.circle[base], paths.angle[base])
+        dist = jnp.max(config_distance(base_path, paths), axis=-1)      # (rows,)
+        return jnp.full((size,), -jnp.inf, dist.dtype).at[
+            jnp.where(target >= 0, target, size)].max(dist, mode="drop")
+
+    jumps = jax.vmap(group_jumps)(paths, target, base).reshape(c, nd)  # NaN propagates
     jumps = jnp.where(jnp.isneginf(jumps), jnp.nan, jumps)
     valid = (status(start, n_circles) == Status.OK) & (status(goal, n_circles) == Status.OK)
     j1, j2 = jumps[:, -2], jumps[:, -1]
@@ -311,7 +397,8 @@ def _compare(start: Config, goal: Config, paths: Config, ok, kinds, deltas, *,
 
 
 _perturb_jit = jax.jit(_perturb, static_argnames=("num_random", "perturb", "restricted",
-                                                   "n_circles", "axis_circles"))
+                                                   "n_circles", "axis_circles", "groups",
+                                                   "reserve"))
 _compare_jit = jax.jit(_compare, static_argnames=("perturb", "n_circles"))
 
 
@@ -321,14 +408,17 @@ def _jitted(paths_fn: PathsFn) -> PathsFn:
 
 
 def _chunk(start: Config, goal: Config, index, key, deltas, explicit, *, num_random, perturb,
-           restricted, paths_fn, n_circles, axis_circles) -> dict[str, Array]:
-    """Per-sample jumps and verdicts of a chunk ``(C,)`` of pairs (the module docstring)."""
-    starts, goals, ok, kinds = _perturb_jit(
+           restricted, paths_fn, n_circles, axis_circles, groups, reserve
+           ) -> tuple[dict[str, Array], Array]:
+    """Per-sample jumps and verdicts of a chunk ``(C,)`` of pairs (the module docstring), and
+    the reserve rows each group needed (above ``reserve``: plan the chunk again with more)."""
+    starts, goals, target, base, needed, ok, kinds = _perturb_jit(
         start, goal, index, key, deltas, explicit, num_random=num_random, perturb=perturb,
-        restricted=restricted, n_circles=n_circles, axis_circles=axis_circles)
+        restricted=restricted, n_circles=n_circles, axis_circles=axis_circles, groups=groups,
+        reserve=reserve)
     paths = _jitted(paths_fn)(starts, goals)
-    return _compare_jit(start, goal, paths, ok, kinds, deltas, perturb=perturb,
-                        n_circles=n_circles)
+    return _compare_jit(start, goal, paths, target, base, ok, kinds, deltas, perturb=perturb,
+                        n_circles=n_circles), needed
 
 
 @functools.cache
@@ -339,15 +429,31 @@ def _mesh(devices: tuple) -> Mesh:
 def _run_chunks(start: Config, goal: Config, *, key, deltas, explicit, num_random, perturb,
                 restricted, paths_fn, n_circles, axis_circles, chunk_size, index_offset,
                 progress, desc) -> dict[str, np.ndarray]:
-    """Run :func:`_chunk` over fixed-size chunks (last one padded), sharded over all devices."""
+    """Run :func:`_chunk` over fixed-size chunks (last one padded), sharded over all devices.
+
+    The reserve for twin moves (the kernel notes above) is one row a pair; a chunk that needs
+    more is planned again with room for all its twin moves, and the next chunks are dispatched
+    with the reserve the last one needed (two compiled shapes at most).
+    """
     devices = tuple(jax.devices())
     mesh = _mesh(devices)
     batch, replicated = NamedSharding(mesh, PartitionSpec("batch")), NamedSharding(
         mesh, PartitionSpec())
-    chunk = max(1, math.ceil(chunk_size / len(devices))) * len(devices)
+    groups = len(devices)
+    chunk = max(1, math.ceil(chunk_size / groups)) * groups
     n = start.shape[0]
     circles = np.asarray(start.circle), np.asarray(goal.circle)
     angles = np.asarray(start.angle), np.asarray(goal.angle)
+    # Reserve rows per group for the twin moves that land elsewhere: one a pair, or all.
+    twins = 0 if explicit is not None else int(np.sum(_twins(num_random, perturb,
+                                                              axis_circles) >= 0))
+    per_group = chunk // groups
+    small, large = per_group * min(1, twins), per_group * len(deltas) * twins
+
+    def fitting(needed: int) -> int:
+        return small if needed <= small else large
+
+    reserve = small
     key = jax.device_put(key, replicated)
     deltas = jax.device_put(jnp.asarray(deltas), replicated)
     explicit = None if explicit is None else jax.device_put(explicit, replicated)
@@ -360,7 +466,18 @@ def _run_chunks(start: Config, goal: Config, *, key, deltas, explicit, num_rando
     outputs: list[dict[str, np.ndarray]] = []
     pending = None
 
-    def collect(out, size):
+    def run(args, reserve):
+        return _chunk(*args, key, deltas, explicit, num_random=num_random, perturb=perturb,
+                      restricted=restricted, paths_fn=paths_fn, n_circles=n_circles,
+                      axis_circles=axis_circles, groups=groups, reserve=reserve)
+
+    def collect(args, result, size, rows):
+        nonlocal reserve
+        out, needed = result
+        needed = int(np.max(np.asarray(needed)))
+        if needed > rows:                             # did not fit: plan it again
+            out, _ = run(args, fitting(needed))
+        reserve = fitting(needed)
         outputs.append({k: np.asarray(v)[:size] for k, v in out.items()})
         if bar is not None:
             bar.update(size)
@@ -371,13 +488,11 @@ def _run_chunks(start: Config, goal: Config, *, key, deltas, explicit, num_rando
         arrays = [x[take] if n else np.zeros((chunk, 2), x.dtype) for x in (*circles, *angles)]
         index = np.arange(lo, lo + chunk, dtype=np.uint32) + np.uint32(index_offset)
         cs, cg, as_, ag = (jax.device_put(x, batch) for x in arrays)
-        out = _chunk(Config(cs, as_), Config(cg, ag), jax.device_put(index, batch), key,
-                     deltas, explicit, num_random=num_random, perturb=perturb,
-                     restricted=restricted, paths_fn=paths_fn, n_circles=n_circles,
-                     axis_circles=axis_circles)
+        args = (Config(cs, as_), Config(cg, ag), jax.device_put(index, batch))
+        dispatched = (args, run(args, reserve), hi - lo, reserve)
         if pending is not None:
             collect(*pending)
-        pending = (out, hi - lo)
+        pending = dispatched
     collect(*pending)
     if bar is not None:
         bar.close()
@@ -717,7 +832,7 @@ def run_analysis(out: str | os.PathLike, resolution: int = 256, pairs: int = 10*
         "total_pairs": total,
         "pairs_per_second": total / seconds,
         "random_pairs_per_second": pairs / timings["random"],
-        "random_paths_per_second": pairs * (1 + len(deltas) * num_dirs["random"])
+        "random_directions_per_second": pairs * len(deltas) * num_dirs["random"]
         / timings["random"],
         "groups": {name: {key: v for key, v in summarize(r, examples=3).items()
                           if key != "deltas"} for name, r in results.items()},

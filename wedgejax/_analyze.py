@@ -56,6 +56,7 @@ import numpy as np
 from jax.sharding import Mesh, NamedSharding, PartitionSpec
 
 from . import _sampling
+from ._jit import jit
 from ._planner import domain, is_node_point, plan_paths
 from ._space import Config, Status, config_distance, status, vertex_distance
 from ._types import Array, Bool, Float, Int
@@ -267,12 +268,14 @@ def _perturb(start: Config, goal: Config, index, key, deltas, explicit: Directio
     The C pairs of the chunk form ``groups`` consecutive groups (one per device). A group's
     rows are its pairs' fixed rows (the base, then the directions without a twin at each δ),
     then ``reserve`` rows holding, in order, its twin moves that are planned (padded with
-    copies of its first twin move, which count for nothing). Returns ``(starts, goals, target, base, needed, ok, kinds)``: flat
-    Configs ``(G·rows, 2)`` to plan; per group ``target`` ``(G, rows)``, the entry ``pair·nd
-    + j`` of J(δ_j) a row's path counts for (−1: a base, padding, or a direction that does not
-    count); ``base`` ``(G, rows)`` the row of that pair's base path; ``needed`` ``(G,)`` the
-    reserve rows the group needs (more than ``reserve``: plan the chunk again with more);
-    ``ok`` ``(C, nd, D)`` the directions that count, ``kinds`` ``(C, 2)``.
+    copies of its first twin move, which count for nothing).
+
+    Returns ``(starts, goals, target, base, needed, ok, kinds)``: flat Configs ``(G·rows, 2)``
+    to plan; per group ``target`` ``(G, rows)``, the entry ``pair·nd + j`` of J(δ_j) a row's
+    path counts for (−1: a base, padding, or a direction that does not count); ``base``
+    ``(G, rows)`` the row of that pair's base path; ``needed`` ``(G,)`` the reserve rows the
+    group needs (more than ``reserve``: plan the chunk again with more); ``ok`` ``(C, nd, D)``
+    the directions that count, ``kinds`` ``(C, 2)``.
     """
     dtype = start.angle.dtype
     c = start.shape[0]
@@ -396,15 +399,15 @@ def _compare(start: Config, goal: Config, paths: Config, target, base, ok, kinds
                 directions=jnp.sum(ok, -1).astype(jnp.int32))
 
 
-_perturb_jit = jax.jit(_perturb, static_argnames=("num_random", "perturb", "restricted",
-                                                   "n_circles", "axis_circles", "groups",
-                                                   "reserve"))
-_compare_jit = jax.jit(_compare, static_argnames=("perturb", "n_circles"))
+_perturb_jit = jit(_perturb, static_argnames=("num_random", "perturb", "restricted",
+                                               "n_circles", "axis_circles", "groups",
+                                               "reserve"))
+_compare_jit = jit(_compare, static_argnames=("perturb", "n_circles"))
 
 
 @functools.cache
 def _jitted(paths_fn: PathsFn) -> PathsFn:
-    return jax.jit(paths_fn)
+    return jit(paths_fn)
 
 
 def _chunk(start: Config, goal: Config, index, key, deltas, explicit, *, num_random, perturb,

@@ -34,6 +34,7 @@ import jax
 import jax.numpy as jnp
 import numpy as np
 
+from ._jit import jit
 from ._network import CROSS, DIAGONAL, NODE, ROUTES, classify, network, routes
 from ._retract import retract, same_circle
 from ._space import Config, Status, safe_divide, status, validate
@@ -287,7 +288,7 @@ def _plan_impl(start: Config, goal: Config, n_circles: int, route: str) -> Plan:
     )
 
 
-_plan_jit = jax.jit(_plan_impl, static_argnames=("n_circles", "route"))
+_plan_jit = jit(_plan_impl, static_argnames=("n_circles", "route"))
 
 
 def plan(start: Config, goal: Config, n_circles: int = 3, route: str | None = None, *,
@@ -367,7 +368,7 @@ def _evaluate(p: Plan, t: Float[Array, "*batch K"]) -> Config:
     return _evaluate_segments(segments, p.valid, t)
 
 
-@functools.partial(jax.jit, static_argnames=("num_samples",))
+@jit(static_argnames=("num_samples",))
 def sample(p: Plan, num_samples: int = 129) -> Config:
     """Sample each path at t = k/(num_samples − 1), t ∈ [0, 1] by travelled length.
 
@@ -379,7 +380,7 @@ def sample(p: Plan, num_samples: int = 129) -> Config:
     return _evaluate(p, jnp.linspace(0.0, 1.0, num_samples, dtype=p.start.dtype))
 
 
-@jax.jit
+@jit
 def path_at(p: Plan, t: Float[Array, "*batch"] | float) -> Config:
     """The path's position at parameter ``t`` ∈ [0, 1] (broadcast against the plan's batch).
 
@@ -410,10 +411,10 @@ def _plan_paths_impl(start, goal, num_samples, n_circles, route):
 
 
 _STATIC = ("num_samples", "n_circles", "route")
-_plan_paths_jit = jax.jit(_plan_paths_impl, static_argnames=_STATIC)
+_plan_paths_jit = jit(_plan_paths_impl, static_argnames=_STATIC)
 
 
-@functools.partial(jax.jit, static_argnames=_STATIC, donate_argnames="out", keep_unused=True)
+@jit(static_argnames=_STATIC, donate_argnames="out", keep_unused=True)
 def _plan_paths_into(start, goal, out, num_samples, n_circles, route):
     """:func:`_plan_paths_jit` writing into the donated buffers of ``out`` (same shapes)."""
     del out

@@ -399,9 +399,10 @@ def _compare(start: Config, goal: Config, paths: Config, target, base, ok, kinds
                 directions=jnp.sum(ok, -1).astype(jnp.int32))
 
 
-_perturb_jit = jit(_perturb, static_argnames=("num_random", "perturb", "restricted",
-                                               "n_circles", "axis_circles", "groups",
-                                               "reserve"))
+# The perturbation stage ran 15–20% slower with the XLA:CPU options of ``_jit`` (plain jit).
+_perturb_jit = jax.jit(_perturb, static_argnames=("num_random", "perturb", "restricted",
+                                                   "n_circles", "axis_circles", "groups",
+                                                   "reserve"))
 _compare_jit = jit(_compare, static_argnames=("perturb", "n_circles"))
 
 

@@ -1,4 +1,5 @@
-"""``jit`` for the planner's and the analyzer's kernels: ``jax.jit`` plus XLA:CPU options.
+"""``jit`` for the planner's kernels and the analyzer's planning and comparison stages:
+``jax.jit`` plus XLA:CPU options.
 
 Measured on the 2-core development machine (AVX-512, jax 0.10.2, ``plan_paths`` on 16,384
 random pairs, the variants alternated in one process, 21 rounds): compiling with XLA's loop

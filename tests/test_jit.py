@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from wedgejax import _jit
-from wedgejax._planner import _plan_paths_jit, _plan_jit, sample
+from wedgejax._planner import _plan_jit, _plan_paths_jit, sample
 from wedgejax._space import Config
 
 

@@ -126,12 +126,16 @@ def _num_directions(num_random: int, perturb: tuple[bool, bool], axis_circles: i
     return 4 * axis_circles * sum(perturb) + num_random
 
 
-def _twins(num_random: int, perturb: tuple[bool, bool], axis_circles: int) -> np.ndarray:
+def _twins(num_random: int, perturb: tuple[bool, bool], axis_circles: int,
+           explicit: Directions | None = None) -> np.ndarray:
     """For each direction of :func:`make_directions`, the axis move that differs from it only
-    in its circle (the same robot and sign, on the first circle), or −1.
+    in its circle (the same robot and sign, on the first circle), or −1; all −1 for
+    ``explicit`` directions.
 
     Such a move lands on the same configuration unless the robot leaves or crosses v.
     """
+    if explicit is not None:
+        return np.full(explicit.step.shape[-3], -1, np.int32)
     twins = []
     for robot in range(2 * sum(perturb)):                   # the order of make_directions
         for k in range(axis_circles):
@@ -285,11 +289,10 @@ def _perturb(start: Config, goal: Config, index, key, deltas, explicit: Directio
         dirs = jax.vmap(functools.partial(make_directions, num_random=num_random,
                                           n_circles=n_circles, perturb=perturb, dtype=dtype,
                                           axis_circles=axis_circles))(keys)
-        twins = _twins(num_random, perturb, axis_circles)
     else:
         dirs = jax.tree_util.tree_map(lambda x: jnp.broadcast_to(x, (c, *x.shape[-3:])),
                                       explicit)
-        twins = np.full(explicit.step.shape[-3], -1, np.int32)
+    twins = _twins(num_random, perturb, axis_circles, explicit)
     kinds = jnp.stack([_endpoint_kind(start, n_circles), _endpoint_kind(goal, n_circles)], -1)
     at_v = jnp.stack([start.angle == 0, goal.angle == 0], 1)
     step = _restrict(dirs.step, kinds, at_v) if restricted else dirs.step
@@ -449,8 +452,7 @@ def _run_chunks(start: Config, goal: Config, *, key, deltas, explicit, num_rando
     circles = np.asarray(start.circle), np.asarray(goal.circle)
     angles = np.asarray(start.angle), np.asarray(goal.angle)
     # Reserve rows per group for the twin moves that land elsewhere: one a pair, or all.
-    twins = 0 if explicit is not None else int(np.sum(_twins(num_random, perturb,
-                                                              axis_circles) >= 0))
+    twins = int(np.sum(_twins(num_random, perturb, axis_circles, explicit) >= 0))
     per_group = chunk // groups
     small, large = per_group * min(1, twins), per_group * len(deltas) * twins
 

@@ -19,7 +19,7 @@ from typing import Any
 import jax
 import numpy as np
 
-__all__ = ["CPU_OPTIONS", "compiler_options", "jit"]
+__all__ = ["CPU_OPTIONS", "compiler_options", "is_concrete", "jit"]
 
 CPU_OPTIONS: dict[str, Any] = {
     "xla_cpu_use_fusion_emitters": False,
@@ -44,6 +44,11 @@ def compiler_options() -> dict[str, Any] | None:
     return dict(CPU_OPTIONS)
 
 
+def is_concrete(*trees) -> bool:
+    """True when no leaf of ``trees`` is a tracer (an eager call, not inside jit/vmap/grad)."""
+    return not any(isinstance(x, jax.core.Tracer) for x in jax.tree_util.tree_leaves(trees))
+
+
 class _Kernel:
     """A function jitted with :func:`compiler_options` on its first concrete call.
 
@@ -66,9 +71,7 @@ class _Kernel:
         return self._jitted
 
     def __call__(self, *args, **kwargs):
-        traced = any(isinstance(x, jax.core.Tracer)
-                     for x in jax.tree_util.tree_leaves((args, kwargs)))
-        return (self.plain if traced else self.jitted)(*args, **kwargs)
+        return (self.jitted if is_concrete(args, kwargs) else self.plain)(*args, **kwargs)
 
     def __getattr__(self, name: str):
         if name.startswith("__") or name in ("_fun", "_kwargs", "_jitted", "plain"):

@@ -34,7 +34,7 @@ import jax
 import jax.numpy as jnp
 import numpy as np
 
-from ._jit import jit
+from ._jit import is_concrete, jit
 from ._network import CROSS, DIAGONAL, NODE, ROUTES, classify, network, routes
 from ._retract import retract, same_circle
 from ._space import Config, Status, safe_divide, status, validate
@@ -42,8 +42,7 @@ from ._types import Array, Bool, Float, Int
 
 __all__ = [
     "Plan", "plan", "sample", "path_at", "plan_paths", "plan_paths_chunked", "default_chunk",
-    "domain",
-    "is_node_point",
+    "domain", "is_node_point",
     "PRELIMINARY", "FIRST", "MAIN", "THIRD", "FINAL", "STEP_NAMES", "default_route",
     "NODE", "CROSS", "DIAGONAL",
 ]
@@ -134,15 +133,11 @@ def _as_config(cfg, name: str) -> Config:
     return Config(jnp.asarray(cfg.circle, jnp.int32), angle)
 
 
-def _is_concrete(*trees) -> bool:
-    return not any(isinstance(x, jax.core.Tracer) for x in jax.tree_util.tree_leaves(trees))
-
-
 def _prepare(start, goal, n_circles, route, check):
     """Shared front of the public entry points: static checks, eager validation, broadcast."""
     route = _check_static(n_circles, route)
     start, goal = _as_config(start, "start"), _as_config(goal, "goal")
-    if check and _is_concrete(start, goal):
+    if check and is_concrete(start, goal):
         validate(start, n_circles, "start")
         validate(goal, n_circles, "goal")
     batch = jnp.broadcast_shapes(start.shape, goal.shape)
@@ -361,6 +356,17 @@ def _evaluate_segments(segments: list[Segment], valid: Bool[Array, "*batch"],
     return Config(jnp.where(bad, -1, circle), jnp.where(bad, jnp.nan, angle))
 
 
+def _check_num_samples(num_samples: int) -> None:
+    if num_samples < 2:
+        raise ValueError(f"num_samples must be >= 2, got {num_samples}")
+
+
+def _times(num_samples: int, dtype) -> Float[Array, " K"]:
+    """The sampling parameters t = k/(num_samples − 1), k = 0 … num_samples − 1."""
+    _check_num_samples(num_samples)
+    return jnp.linspace(0.0, 1.0, num_samples, dtype=dtype)
+
+
 def _evaluate(p: Plan, t: Float[Array, "*batch K"]) -> Config:
     """:func:`_evaluate_segments` on the segments of a plan."""
     segments = [(p.circle[..., k, :], p.start[..., k, :], p.end[..., k, :])
@@ -375,9 +381,7 @@ def sample(p: Plan, num_samples: int = 129) -> Config:
     Returns a :class:`Config` of shape ``(*batch, num_samples, 2)``; invalid plans give NaN
     angles and circle −1. A path of length 0 is constant.
     """
-    if num_samples < 2:
-        raise ValueError(f"num_samples must be >= 2, got {num_samples}")
-    return _evaluate(p, jnp.linspace(0.0, 1.0, num_samples, dtype=p.start.dtype))
+    return _evaluate(p, _times(num_samples, p.start.dtype))
 
 
 @jit
@@ -403,10 +407,8 @@ def plan_paths(start: Config, goal: Config, num_samples: int = 129, n_circles: i
 
 
 def _plan_paths_impl(start, goal, num_samples, n_circles, route):
-    if num_samples < 2:
-        raise ValueError(f"num_samples must be >= 2, got {num_samples}")
+    t = _times(num_samples, start.angle.dtype)
     segments, _, _, code = _segments(start, goal, n_circles, route)
-    t = jnp.linspace(0.0, 1.0, num_samples, dtype=start.angle.dtype)
     return _evaluate_segments(segments, code == Status.OK, t)
 
 
@@ -446,8 +448,7 @@ def plan_paths_chunked(start: Config, goal: Config, num_samples: int = 129, n_ci
     buffers are then kept and new ones are allocated); copy it (``np.array``) to keep it
     without holding up the reuse.
     """
-    if num_samples < 2:
-        raise ValueError(f"num_samples must be >= 2, got {num_samples}")
+    _check_num_samples(num_samples)
     chunk = default_chunk(num_samples) if chunk is None else chunk
     if not isinstance(chunk, int | np.integer) or isinstance(chunk, bool) or chunk < 1:
         raise ValueError(f"chunk must be a positive integer, got {chunk!r}")

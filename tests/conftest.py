@@ -1,8 +1,19 @@
-"""Shared test setup: optional float64 (``WEDGEJAX_X64=1``), tolerances, config strategies."""
+"""Shared test setup.
+
+- ``WEDGEJAX_X64=1`` runs the suite in float64.
+- JAX's dtype promotion is ``strict`` (``jax_numpy_dtype_promotion``): an implicit promotion
+  between array dtypes in the library is an error in the tests, as in equinox's suite.
+- A persistent compilation cache (``.pytest_cache/jax``; ``WEDGEJAX_TEST_CACHE=0`` turns it off,
+  ``WEDGEJAX_TEST_CACHE=DIR`` moves it) lets a second run of the suite reuse the first run's
+  compiled kernels.
+- Hypothesis profiles: ``default`` (few examples, derandomized) and ``thorough``
+  (``HYPOTHESIS_PROFILE=thorough``).
+"""
 
 from __future__ import annotations
 
 import os
+import pathlib
 
 import jax
 import numpy as np
@@ -11,6 +22,15 @@ from hypothesis import settings
 
 if os.environ.get("WEDGEJAX_X64", "0") == "1":
     jax.config.update("jax_enable_x64", True)
+
+jax.config.update("jax_numpy_dtype_promotion", "strict")
+
+_CACHE = os.environ.get("WEDGEJAX_TEST_CACHE", "1")
+if _CACHE != "0":
+    _dir = pathlib.Path(__file__).resolve().parent.parent / ".pytest_cache" / "jax"
+    jax.config.update("jax_compilation_cache_dir", str(_dir) if _CACHE == "1" else _CACHE)
+    jax.config.update("jax_persistent_cache_min_compile_time_secs", 0.0)
+    jax.config.update("jax_persistent_cache_min_entry_size_bytes", 0)
 
 settings.register_profile("default", deadline=None, max_examples=15, derandomize=True)
 settings.register_profile("thorough", deadline=None, max_examples=500)

@@ -56,9 +56,19 @@ from ._space import (
     validate,
     vertex_distance,
 )
-from .render import FIGURES, render_figures
 
 __version__ = "0.1.0"
+
+_LAZY = {"FIGURES": "wedgejax.render", "render_figures": "wedgejax.render"}
+
+
+def __getattr__(name: str):
+    """Names of the rendering package, imported on first use (``import wedgejax`` stays light)."""
+    if name in _LAZY:
+        import importlib
+
+        return getattr(importlib.import_module(_LAZY[name]), name)
+    raise AttributeError(f"module 'wedgejax' has no attribute {name!r}")
 
 __all__ = [
     "Config", "Status", "validate", "status", "collides", "separation", "vertex_distance",

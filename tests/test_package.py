@@ -1,0 +1,143 @@
+"""The package's shape: light import, no import cycles, short functions, consistent exports."""
+
+from __future__ import annotations
+
+import ast
+import importlib
+import importlib.metadata
+import pathlib
+import subprocess
+import sys
+
+import networkx as nx
+
+import wedgejax
+
+PACKAGE = pathlib.Path(wedgejax.__file__).resolve().parent
+MAX_FUNCTION_LINES = 60
+
+
+def _modules() -> dict[str, ast.Module]:
+    """Every module of the package by dotted name, parsed."""
+    out = {}
+    for path in sorted(PACKAGE.rglob("*.py")):
+        parts = path.relative_to(PACKAGE.parent).with_suffix("").parts
+        name = ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
+        out[name] = ast.parse(path.read_text(), filename=str(path))
+    return out
+
+
+def _is_type_checking(node: ast.If) -> bool:
+    test = node.test
+    return (isinstance(test, ast.Name) and test.id == "TYPE_CHECKING") or (
+        isinstance(test, ast.Attribute) and test.attr == "TYPE_CHECKING")
+
+
+def _imports(name: str, tree: ast.Module, modules: set[str]) -> set[str]:
+    """The package modules that ``name`` imports anywhere (functions too), typing-only aside."""
+    package = name if name in modules and _is_package(name) else name.rpartition(".")[0]
+    found: set[str] = set()
+
+    def visit(node: ast.AST) -> None:
+        if isinstance(node, ast.If) and _is_type_checking(node):
+            for child in node.orelse:
+                visit(child)
+            return
+        if isinstance(node, ast.ImportFrom):
+            base = node.module or ""
+            if node.level:
+                anchor = package.split(".")
+                anchor = anchor[: len(anchor) - node.level + 1]
+                base = ".".join([*anchor, base] if base else anchor)
+            for alias in node.names:
+                full = f"{base}.{alias.name}"
+                found.add(full if full in modules else base)
+        elif isinstance(node, ast.Import):
+            found.update(alias.name for alias in node.names)
+        elif isinstance(node, ast.Call) and getattr(node.func, "attr", "") == "import_module":
+            if node.args and isinstance(node.args[0], ast.Constant):
+                found.add(str(node.args[0].value))
+        for child in ast.iter_child_nodes(node):
+            visit(child)
+
+    visit(tree)
+    return {m for m in found if m in modules and m != name}
+
+
+def _is_package(name: str) -> bool:
+    return (PACKAGE.parent / pathlib.Path(*name.split(".")) / "__init__.py").exists()
+
+
+def test_import_loads_neither_matplotlib_nor_the_figures():
+    code = ("import sys, wedgejax; print('matplotlib' in sys.modules, "
+            "any(m.startswith('wedgejax.render') for m in sys.modules))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         check=True, cwd=PACKAGE.parent)
+    assert out.stdout.split() == ["False", "False"]
+
+
+def test_rendering_names_load_on_first_use():
+    assert callable(wedgejax.render_figures)
+    assert len(wedgejax.FIGURES) == 41
+
+
+def test_no_import_cycle_among_the_package_modules():
+    modules = _modules()
+    graph = nx.DiGraph()
+    for name, tree in modules.items():
+        graph.add_node(name)
+        for target in _imports(name, tree, set(modules)):
+            # A package importing its own submodules (re-exports) is not a cycle of jobs.
+            if not target.startswith(name + "."):
+                graph.add_edge(name, target)
+    cycles = [c for c in nx.simple_cycles(graph) if not all(_is_package(m) for m in c)]
+    cycles = [c for c in cycles if not any(
+        _is_package(a) and b.startswith(a + ".") for a, b in zip(c, c[1:] + c[:1]))]
+    assert cycles == []
+
+
+def test_core_never_imports_rendering():
+    modules = _modules()
+    core = [m for m in modules if not m.startswith("wedgejax.render") and m != "wedgejax"
+            and not m.endswith("_cli") and not m.endswith("_command")]
+    offenders = {m: sorted(t for t in _imports(m, modules[m], set(modules))
+                           if t.startswith("wedgejax.render")) for m in core}
+    assert {m: t for m, t in offenders.items() if t} == {}
+
+
+def test_the_cycle_check_sees_lazy_imports():
+    tree = ast.parse("def f():\n    import importlib\n    importlib.import_module('wedgejax._space')\n")
+    assert _imports("wedgejax._planner", tree, set(_modules())) == {"wedgejax._space"}
+
+
+def test_library_functions_are_short():
+    too_long = []
+    for name, tree in _modules().items():
+        for node in ast.walk(tree):
+            if isinstance(node, ast.FunctionDef | ast.AsyncFunctionDef):
+                lines = node.end_lineno - node.lineno + 1
+                if lines >= MAX_FUNCTION_LINES:
+                    too_long.append(f"{name}.{node.name}: {lines} lines")
+    assert too_long == []
+
+
+def test_exports_agree_with_the_modules():
+    assert len(wedgejax.__all__) == len(set(wedgejax.__all__))
+    for name in wedgejax.__all__:
+        assert getattr(wedgejax, name) is not None, name
+    tree = _modules()["wedgejax"]
+    for node in tree.body:
+        if isinstance(node, ast.ImportFrom) and node.level == 1 and node.module:
+            module = importlib.import_module(f"wedgejax.{node.module}")
+            exported = set(getattr(module, "__all__", ()))
+            for alias in node.names:
+                assert alias.name in exported, f"{alias.name} not in {node.module}.__all__"
+                assert alias.name in wedgejax.__all__, f"{alias.name} not in wedgejax.__all__"
+
+
+def test_version_comes_from_the_package_metadata():
+    assert wedgejax.__version__ == importlib.metadata.version("wedgejax")
+
+
+def test_typed_marker_ships_with_the_package():
+    assert (PACKAGE / "py.typed").exists()

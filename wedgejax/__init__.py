@@ -8,6 +8,8 @@ on each of three domains U', V', W'. See ``SPEC.md`` of the project for every co
 Layout (as in the paper): space → retraction → network → planner → domains → analyzer → figures.
 """
 
+from importlib import metadata as _metadata
+
 from ._analyze import (
     AnalysisResult,
     Directions,
@@ -58,7 +60,10 @@ from ._space import (
 )
 from .render import FIGURES, render_figures
 
-__version__ = "0.1.0"
+try:  # the version is set once, in pyproject.toml, and read from the installed metadata
+    __version__: str = _metadata.version("wedgejax")
+except _metadata.PackageNotFoundError:  # a source tree that was never installed
+    __version__ = "0+unknown"
 
 __all__ = [
     "Config", "Status", "validate", "status", "collides", "separation", "vertex_distance",

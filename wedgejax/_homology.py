@@ -37,10 +37,15 @@ PRIME = 2_147_483_647
 class CellComplex:
     """A cube complex of dimension ≤ 2 with its integer boundary matrices.
 
-    ``cells[k]`` lists the k-cells; a cell is a pair ``(c1, c2)`` of closed cells of G (robot A
-    on ``c1``, robot B on ``c2``), each a vertex name such as ``"v"`` or ``"w2.1"`` or an edge
-    ``(u, w)`` oriented from ``u`` to ``w``. ``boundary[k - 1]`` is the matrix of
-    ∂_k: C_k → C_{k-1} (rows indexed by ``cells[k - 1]``, columns by ``cells[k]``).
+    A cell is a pair ``(c1, c2)`` of closed cells of G (robot A on ``c1``, robot B on ``c2``),
+    each a vertex name such as ``"v"`` or ``"w2.1"`` or an edge ``(u, w)`` oriented from ``u`` to
+    ``w``.
+
+    Attributes:
+        cells: ``cells[k]`` lists the k-cells, k = 0, 1, 2.
+        boundary: ``boundary[k - 1]`` is the int64 matrix of ∂_k: C_k → C_{k-1}, of shape
+            ``(len(cells[k - 1]), len(cells[k]))`` (rows indexed by ``cells[k - 1]``, columns by
+            ``cells[k]``).
     """
 
     cells: tuple[tuple[Cell, ...], ...]
@@ -100,6 +105,17 @@ def abrams_complex(n_circles: int, subdivision: int = 3) -> CellComplex:
     essential vertices has at least 3 edges and every essential cycle at least 3 edges. Here the
     only essential vertex is v (no path condition) and each cycle has m ≥ 3 edges, so m ≥ 3
     suffices.
+
+    Args:
+        n_circles: the number n ≥ 1 of circles of Γ.
+        subdivision: the number m ≥ 3 of edges each circle is cut into.
+
+    Returns:
+        The :class:`CellComplex`: its k-cells and the integer matrices of ∂₁ and ∂₂, of shapes
+        ``(n0, n1)`` and ``(n1, n2)`` with n_k the number of k-cells.
+
+    Raises:
+        ValueError: ``n_circles`` or ``subdivision`` is not an integer or is below its minimum.
     """
     n_circles = _check_int("n_circles", n_circles, 1)
     subdivision = _check_int("subdivision", subdivision, 3)
@@ -149,16 +165,43 @@ def _rank_mod_p(matrix: np.ndarray, p: int = PRIME) -> int:
 
 
 def betti_numbers(n_circles: int, subdivision: int = 3) -> tuple[int, int, int]:
-    """(b0, b1, b2) of C²(Γ) for the wedge Γ of ``n_circles`` circles, computed from D²(G).
+    """The Betti numbers (b₀, b₁, b₂) of C²(Γ), Γ the wedge of ``n_circles`` circles.
 
-    The expected answer is (1, 3n(n-1) + 1, 0), but nothing here uses that formula.
+    Computed from Abrams' complex D²(G) (:func:`abrams_complex`) by exact ranks of its boundary
+    matrices: b_k = dim C_k − rank ∂_k − rank ∂_{k+1}. The expected answer is
+    (1, 3n(n − 1) + 1, 0), but nothing here uses that formula; the network N gives the same b₁
+    independently.
+
+    Args:
+        n_circles: the number n ≥ 1 of circles.
+        subdivision: edges per circle of the subdivided graph (≥ 3; the answer does not depend
+            on it).
+
+    Returns:
+        ``(b0, b1, b2)`` as Python ints.
+
+    Raises:
+        ValueError: ``n_circles`` or ``subdivision`` is not an integer or is below its minimum.
     """
     b0, b1, b2 = abrams_complex(n_circles, subdivision).betti_numbers
     return b0, b1, b2
 
 
 def graph_betti_number(num_vertices: int, num_edges: int, num_components: int = 1) -> int:
-    """First Betti number b1 = E - V + c of a graph with V vertices, E edges, c components."""
+    """The first Betti number b₁ = E − V + c of a graph.
+
+    Args:
+        num_vertices: V ≥ 0.
+        num_edges: E ≥ 0.
+        num_components: c ≥ 0, the number of connected components.
+
+    Returns:
+        b₁ as a Python int.
+
+    Raises:
+        ValueError: an argument is not an integer or is negative, or E − V + c < 0 (no graph has
+            these counts).
+    """
     v = _check_int("num_vertices", num_vertices, 0)
     e = _check_int("num_edges", num_edges, 0)
     c = _check_int("num_components", num_components, 0)
@@ -168,19 +211,38 @@ def graph_betti_number(num_vertices: int, num_edges: int, num_components: int = 
 
 
 def tc_of_graph(b1: int) -> int:
-    """Farber's (non-reduced) topological complexity of a connected graph with Betti number b1.
+    """Farber's (non-reduced) topological complexity of a connected graph.
 
-    TC = 1 for a tree (b1 = 0), 2 for a homotopy circle (b1 = 1), and 3 when b1 ≥ 2.
+    TC = 1 for a tree (b₁ = 0), 2 for a homotopy circle (b₁ = 1), and 3 when b₁ ≥ 2.
+
+    Args:
+        b1: the graph's first Betti number, ≥ 0.
+
+    Returns:
+        TC as a Python int, 1, 2 or 3.
+
+    Raises:
+        ValueError: ``b1`` is not an integer or is negative.
     """
     b1 = _check_int("b1", b1, 0)
     return min(b1 + 1, 3)
 
 
 def topological_complexity(n_circles: int) -> int:
-    """TC of C²(Γ) for the wedge of ``n_circles`` circles (non-reduced convention).
+    """Topological complexity of C²(Γ), Γ the wedge of ``n_circles`` circles (non-reduced).
 
     C²(Γ) is homotopy equivalent to a connected graph, so its TC is :func:`tc_of_graph` of its
-    first Betti number, which is computed by :func:`betti_numbers`.
+    first Betti number, computed by :func:`betti_numbers`: 2 for n = 1 and 3 for n ≥ 2.
+
+    Args:
+        n_circles: the number n ≥ 1 of circles.
+
+    Returns:
+        TC as a Python int.
+
+    Raises:
+        ValueError: ``n_circles`` is not an integer or is below 1.
+        RuntimeError: the computed complex is not connected (b₀ ≠ 1), which would be a bug.
     """
     b0, b1, _ = betti_numbers(n_circles)
     if b0 != 1:

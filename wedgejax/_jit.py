@@ -1,12 +1,13 @@
 """``jit`` for the planner's kernels and the analyzer's planning and comparison stages:
-``jax.jit`` plus XLA:CPU options.
+``jax.jit`` plus XLA:CPU compiler options.
 
-Measured on the 2-core development machine (AVX-512, jax 0.10.2, ``plan_paths`` on 16,384
-random pairs, the variants alternated in one process, 21 rounds): compiling with XLA's loop
-emitters instead of its newer fusion emitters and with 512-bit vectors preferred ran the
-kernel 1.1–1.4× faster at 33, 65 and 129 samples, in float32 and float64, with bitwise equal
-paths (``tests/test_jit.py`` checks the equality). The options are used only where the default
-backend is CPU and this XLA accepts them, and ``WEDGEJAX_CPU_OPTIONS=0`` turns them off.
+On CPU the kernels are compiled with XLA's loop emitters instead of its newer fusion emitters and
+with 512-bit vectors preferred (:data:`CPU_OPTIONS`). The options change speed only: the paths
+are bitwise equal with and without them (``tests/test_jit.py`` checks this; the measured speed-up
+is on the Benchmarks page of the docs). They are used only where the default backend is CPU and
+the installed XLA accepts them; ``WEDGEJAX_CPU_OPTIONS=0`` turns them off. Inside a user's
+``jit``, ``vmap`` or ``grad`` a kernel runs as a plain ``jax.jit`` function, because compiler
+options are allowed only on a top-level ``jit``.
 """
 
 from __future__ import annotations
@@ -25,15 +26,19 @@ CPU_OPTIONS: dict[str, Any] = {
     "xla_cpu_use_fusion_emitters": False,
     "xla_cpu_prefer_vector_width": 512,
 }
-"""XLA debug options for the kernels on CPU (module docstring)."""
+"""XLA debug options for the kernels on CPU: loop emitters, 512-bit vectors preferred."""
 
 
 @functools.cache
 def compiler_options() -> dict[str, Any] | None:
-    """:data:`CPU_OPTIONS` if the default backend is CPU and XLA compiles with them, else None.
+    """The compiler options of the kernels in this process.
 
     Decided once per process, at the first kernel call (not at import, so that importing
-    wedgejax does not initialize a backend).
+    wedgejax does not initialize a backend), by compiling a one-line probe with them.
+
+    Returns:
+        A copy of :data:`CPU_OPTIONS` when the default backend is CPU, XLA compiles with them and
+        ``WEDGEJAX_CPU_OPTIONS`` is not ``"0"``; otherwise None (plain ``jax.jit``).
     """
     if os.environ.get("WEDGEJAX_CPU_OPTIONS", "1") == "0" or jax.default_backend() != "cpu":
         return None
@@ -45,7 +50,15 @@ def compiler_options() -> dict[str, Any] | None:
 
 
 def is_concrete(*trees) -> bool:
-    """True when no leaf of ``trees`` is a tracer (an eager call, not inside jit/vmap/grad)."""
+    """Whether the call is eager: no leaf of ``trees`` is a JAX tracer.
+
+    Args:
+        *trees: pytrees of arguments (arrays, Configs, Python scalars …).
+
+    Returns:
+        True outside ``jit``, ``vmap`` and ``grad`` (every leaf concrete), False when any leaf is
+        traced.
+    """
     return not any(isinstance(x, jax.core.Tracer) for x in jax.tree_util.tree_leaves(trees))
 
 
@@ -80,8 +93,21 @@ class _Kernel:
 
 
 def jit(fun: Callable | None = None, **kwargs) -> Any:
-    """``jax.jit(fun, **kwargs)`` compiled with :func:`compiler_options` (also a decorator:
-    ``@jit(static_argnames=...)``)."""
+    """``jax.jit(fun, **kwargs)``, compiled with :func:`compiler_options` on eager calls.
+
+    Usable as ``jit(fun, static_argnames=...)`` or as a decorator ``@jit(static_argnames=...)``.
+    Called with concrete arguments the function runs compiled with the options; called with traced
+    arguments (inside a user's transformation) it runs as ``jax.jit(fun, **kwargs)``. Attributes
+    of the ``jax.jit`` object (``lower``, ``trace`` …) are forwarded.
+
+    Args:
+        fun: the function to compile; None returns a decorator.
+        **kwargs: keyword arguments of ``jax.jit`` (``static_argnames``, ``donate_argnums`` …).
+
+    Returns:
+        The compiled callable (with ``fun``'s name, docstring and signature), or a decorator when
+        ``fun`` is None.
+    """
     if fun is None:
         return functools.partial(jit, **kwargs)
     return _Kernel(fun, kwargs)

@@ -3,7 +3,8 @@
 ``render_figures(out, only=None, fmt="png")`` draws the 41 figures of the paper (numbered as in
 its ``\\caption`` order) into ``out`` as ``figNN_<slug>.<fmt>``, with the caption as title and
 file metadata, plus ``plan.gif`` (the sample plan animated) and the index page ``README.md``,
-which states the command that produced it (:func:`figures_command`). matplotlib is imported only inside the drawing functions (Agg canvas, no pyplot state).
+which states the command that produced it (:func:`figures_command`). matplotlib is imported
+only inside the drawing functions (Agg canvas, no pyplot state).
 """
 
 from __future__ import annotations

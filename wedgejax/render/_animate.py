@@ -17,11 +17,24 @@ __all__ = ["animate_plan"]
 
 def animate_plan(path: str | os.PathLike, frames: int = 80, dpi: int = 88,
                  pair: tuple[str, str] = SAMPLE_PAIR, frame_ms: int = 90) -> Path:
-    """Write an animated GIF of the plan of ``pair`` (default the sample case).
+    """Write an animated GIF of the plan of ``pair`` (default the sample case of Figures 32–41).
 
-    Frames sample ``wedgejax.plan_paths`` at t = k/(frames − 1) (t by travelled length); the first
-    and last frames are held longer. Left: Γ with robots A ▲ and B ■; right: the flat picture of
-    X with N, the path so far and the current state. Returns the path written.
+    Frame k shows the path of ``wedgejax.plan_paths`` at t = k/(frames − 1) (t by travelled
+    length); the first and last frames are held longer. Left: Γ with robots A ▲ and B ■; right:
+    the flat picture of X with N, the path so far and the current state.
+
+    Args:
+        path: the GIF file to write.
+        frames: number of frames (samples of the path).
+        dpi: resolution of the frames.
+        pair: (P_i, P_f) as text, ``"A=c:θ,B=c:θ"`` with circles from 1.
+        frame_ms: display time of one frame, in milliseconds.
+
+    Returns:
+        The path written.
+
+    Raises:
+        ValueError: a configuration of ``pair`` does not parse or is invalid.
     """
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure

@@ -1,8 +1,8 @@
 """The registry of the paper's 41 figures: number, file name, caption and drawing function.
 
-The numbering follows the project's FIGURES.md (the paper's order of ``\\caption``\\ s). Each
-entry carries the caption twice: ``caption`` in plain Unicode (file metadata, the index page) and
-``tex``, the paper's own ``\\caption{…}`` text, typeset by matplotlib's mathtext as the title.
+The numbers follow the order of the paper's captions, 1 … 41. Each entry carries the caption
+twice: ``caption`` in plain Unicode (file metadata, the index page) and ``tex``, the paper's own
+``\\caption{…}`` text, typeset by matplotlib's mathtext as the title.
 """
 
 from __future__ import annotations
@@ -37,6 +37,7 @@ class FigureSpec:
 
     @property
     def stem(self) -> str:
+        """The file name without extension, ``figNN_<slug>``."""
         return f"fig{self.number:02d}_{self.slug}"
 
 
@@ -137,7 +138,17 @@ FIGURES: tuple[FigureSpec, ...] = (
 
 
 def figure_spec(number: int) -> FigureSpec:
-    """The registry entry of figure ``number``; ``ValueError`` names the valid range."""
+    """The registry entry of one figure.
+
+    Args:
+        number: the figure's number in the paper, 1 … 41.
+
+    Returns:
+        Its :class:`FigureSpec`.
+
+    Raises:
+        ValueError: no figure has that number (the message names the valid range).
+    """
     for spec in FIGURES:
         if spec.number == number:
             return spec

@@ -109,7 +109,8 @@ def _api_rest(markdown: str) -> str:
     by_hand = {name for names in re.findall(r"<!-- by hand: ([\w ]+) -->", markdown)
                for name in names.split()}
     unknown = sorted((listed | by_hand) - set(wedgejax.__all__))
-    listed |= by_hand
+    # a name documented from the render subpackage covers its top-level export too
+    listed |= by_hand | set(re.findall(r"^::: wedgejax\.render\.(\w+)$", markdown, flags=re.M))
     rest = [name for name in wedgejax.__all__ if name not in listed]
     if unknown:
         log.warning("api.md documents names that wedgejax.__all__ does not export: %s", unknown)

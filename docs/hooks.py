@@ -7,8 +7,8 @@
   and the note of its last rendering, read from ``figures/README.md``),
   ``<!-- cli-help -->`` (cli.md: the ``--help`` text of every command, from the argument
   parser), ``<!-- analyzer-results -->`` (analyzer.md: the tables of the committed
-  ``experiments/results/analyze_summary.json``) and ``<!-- api-rest -->`` (api.md: a reference entry for every name of
-  ``wedgejax.__all__`` that the page does not list by hand).
+  ``experiments/results/analyze_summary.json``) and ``<!-- api-rest -->`` (api.md: a
+  reference entry for every name of ``wedgejax.__all__`` that the page does not list by hand).
 """
 
 from __future__ import annotations

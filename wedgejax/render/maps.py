@@ -1,22 +1,30 @@
-"""Headless maps of the continuity analyzer (``wedgejax analyze``; SPEC s.5).
+"""Headless maps of the continuity analyzer (``wedgejax analyze``), readable without the paper.
 
-Each map shows a slice of X × X: P_f fixed, P_i over the flat picture of X (n² unit squares,
-x = θ_A on circle i, y = θ_B on circle j, circles numbered from 1). :func:`save_maps` writes
+Each map shows a slice of X × X: the goal P_f fixed, the start P_i over the flat picture of X
+(n² unit squares; x = robot A's angle on circle i, y = robot B's angle on circle j, both as a
+fraction of a turn from the junction v; circles numbered from 1). :func:`save_maps` writes
 
-- ``analyzer_jump.png``: the jump J(δ₂) of P_i ↦ path(P_i, P_f), log colour scale;
-- ``analyzer_detected.png``: the detected discontinuities, the predicted set drawn over them;
-- ``analyzer_domains.png``: the domains U', V', W' (generic P_f and a node-point P_f);
+- ``analyzer_jump.png``: the jump J(δ) of P_i ↦ path(P_i, P_f), log colour scale;
+- ``analyzer_detected.png``: the detected discontinuities on the predicted set;
+- ``analyzer_domains.png``: the planner's three rules U', V', W' (generic and node-point P_f);
 - ``analyzer_scaling.png``: J(δ) against δ for representative pairs (flat = jump, slope 1 =
   continuous);
-- ``analyzer_proof.png``: jump, detection and domains side by side, with precision and recall.
+- ``analyzer_proof.png``: jump, detection and rules side by side under the verdict;
+- ``index.html``: every map with one paragraph.
 
-matplotlib is imported inside the functions (Agg canvas, no pyplot state).
+Every map has a headline computed from the summary, a plain-words caption under each panel and
+a legend for every colour and line style. The palette is Okabe–Ito (colour-blind safe); sets of
+measure zero (lines of samples) are max-pooled and widened by a few display pixels, so they
+survive downscaling. matplotlib is imported inside the functions (Agg canvas, no pyplot state).
 """
 
 from __future__ import annotations
 
+import html
+import math
 import os
-from collections.abc import Mapping
+import textwrap
+from collections.abc import Mapping, Sequence
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -28,12 +36,32 @@ if TYPE_CHECKING:
     from .._analyze import AnalysisResult
 
 __all__ = ["slice_images", "jump_map", "detection_map", "domain_map", "scaling_plot",
-           "proof_figure", "save_maps", "caption", "DOMAIN_COLORS"]
+           "jump_figure", "detection_figure", "domains_figure", "scaling_figure",
+           "proof_figure", "headline", "caption", "map_index", "save_maps", "DOMAIN_COLORS",
+           "RULES"]
 
-DOMAIN_COLORS = ("#dbeafe", "#fcd34d", "#dc2626")
+# Okabe–Ito colours.
+_BLACK, _ORANGE, _SKY, _GREEN = "#000000", "#E69F00", "#56B4E9", "#009E73"
+_BLUE, _VERMILLION, _PURPLE, _GREY = "#0072B2", "#D55E00", "#CC79A7", "#7F7F7F"
+
+DOMAIN_COLORS = ("#D9D9D9", _ORANGE, _BLUE)
 """Colours of U' (neither endpoint a node point), V' (exactly one), W' (both)."""
 
-_DETECTED, _PREDICTED, _MISSED, _EXTRA = "#111827", "#06b6d4", "#2563eb", "#dc2626"
+RULES = ("rule 1 (U'): neither start nor goal is a special point",
+         "rule 2 (V'): exactly one of start, goal is a special point",
+         "rule 3 (W'): both start and goal are special points")
+"""Plain-words names of the planner's domains U', V', W' (legend entries)."""
+
+_SPECIAL = ("A special (node) point: one robot exactly at the junction v, or the two robots on "
+            "different circles at equal distance from v (a cross centre).")
+_PREDICTED_BAND = dict(color=_SKY, alpha=0.6)
+_MISMATCH = dict(color=_VERMILLION, s=90, linewidths=2.2, zorder=6)
+_COLLISION = "#FFFFFF"
+
+MAX_PIXELS = 320
+"""Images wider than this are max-pooled for display, so one-sample lines (the vertex lines
+θ = 0, the cross-centre diagonals) stay visible: a shown pixel is the largest jump, any
+detection, the highest domain of its block."""
 
 
 def slice_images(result: AnalysisResult, resolution: int, n_circles: int = 3
@@ -58,228 +86,611 @@ def slice_images(result: AnalysisResult, resolution: int, n_circles: int = 3
             "domain": image(np.asarray(result.domain).astype(float), np.nan)}
 
 
-MAX_PIXELS = 512
-"""Images wider than this are max-pooled for display, so one-pixel lines (the vertex lines θ = 0
-and α = β) stay visible: a shown pixel is the largest jump, any detection, the highest domain
-of its block."""
+# -- display helpers -----------------------------------------------------------------------------
 
+def _display(image: np.ndarray, n: int, grow: int = 0, max_pixels: int = MAX_PIXELS
+             ) -> tuple[np.ndarray, tuple[float, float, float, float]]:
+    """A square image ready for ``imshow``: torus closed, max-pooled, widened; with its extent.
 
-def _pool(image: np.ndarray, max_pixels: int = MAX_PIXELS) -> np.ndarray:
-    """Max-pool a square (side, side) image by ⌈side / max_pixels⌉ (NaN only if all NaN)."""
+    θ = 1 is v again, so row and column 0 (a robot at v) are repeated after the last ones. The
+    image is max-pooled by f = ⌈side / max_pixels⌉ (blocks centred on the samples θ = 0 when f
+    divides R) and then dilated ``grow`` times by a 3×3 maximum. NaN only where all is NaN.
+    """
     side = image.shape[0]
+    x = np.asarray(image, float)
+    x = np.where(np.isnan(x), -np.inf, x)
+    x = np.concatenate([x, x[:1]], 0)
+    x = np.concatenate([x, x[:, :1]], 1)
     f = -(-side // max_pixels)
-    if f == 1:
-        return image
-    pad = -side % f
-    x = image.astype(float)
-    x = np.pad(np.where(np.isnan(x), -np.inf, x), ((0, pad), (0, pad)), constant_values=-np.inf)
-    x = x.reshape((side + pad) // f, f, (side + pad) // f, f).max(axis=(1, 3))
-    return np.where(np.isneginf(x), np.nan, x)
+    lead = f // 2
+    pad = -(side + 1 + lead) % f
+    x = np.pad(x, ((lead, pad), (lead, pad)), constant_values=-np.inf)
+    m = x.shape[0] // f
+    x = x.reshape(m, f, m, f).max(axis=(1, 3))
+    for _ in range(grow):
+        p = np.pad(x, 1, constant_values=-np.inf)
+        x = np.max([p[1 + a: 1 + a + m, 1 + b: 1 + b + m]
+                    for a in (-1, 0, 1) for b in (-1, 0, 1)], axis=0)
+    unit = n / side
+    lo = (-lead - 0.5) * unit
+    hi = lo + m * f * unit
+    return np.where(np.isneginf(x), np.nan, x), (lo, hi, lo, hi)
 
 
 def _frame(ax: Axes, n: int, title: str) -> None:
-    """Square labels (i, j) with circles from 1, θ ticks (v, poles), axis labels.
-
-    No square borders are drawn: they are the vertex lines θ = 0, which the data shows.
-    """
-    for i in range(n):
-        for j in range(n):
-            ax.text(i + 0.5, j + 0.93, f"({i + 1},{j + 1})", ha="center", va="top", fontsize=7,
-                    color="#334155", bbox=dict(boxstyle="round,pad=0.15", fc="white",
-                                               ec="none", alpha=0.7))
+    """Axes of the flat picture: angles (v, ½) below and left, circle numbers above and right."""
     ticks = [k + f for k in range(n) for f in (0.0, 0.5)] + [n]
-    names = [("v" if f == 0 else f"p{k + 1}") for k in range(n) for f in (0.0, 0.5)] + ["v"]
-    ax.set_xticks(ticks, names, fontsize=7)
-    ax.set_yticks(ticks, names, fontsize=7)
+    names = ["v" if f == 0 else "½" for k in range(n) for f in (0.0, 0.5)] + ["v"]
+    ax.set_xticks(ticks, names, fontsize=8)
+    ax.set_yticks(ticks, names, fontsize=8)
     ax.set_xlim(0, n)
     ax.set_ylim(0, n)
     ax.set_aspect("equal")
-    ax.set_xlabel("robot A: θ_A on circle i", fontsize=8)
-    ax.set_ylabel("robot B: θ_B on circle j", fontsize=8)
-    ax.set_title(title, fontsize=9)
+    centres = [k + 0.5 for k in range(n)]
+    top = ax.secondary_xaxis("top")
+    top.set_xticks(centres, [f"A on circle {k + 1}" for k in range(n)], fontsize=8)
+    right = ax.secondary_yaxis("right")
+    right.set_yticks(centres, [f"B on circle {k + 1}" for k in range(n)], fontsize=8,
+                     rotation=90, va="center")
+    for axis in (top, right):
+        axis.tick_params(length=0)
+    for spine in [*ax.spines.values(), *top.spines.values(), *right.spines.values()]:
+        spine.set_color(_GREY)
+        spine.set_linewidth(0.6)
+    ax.set_xlabel("robot A: fraction of a turn from the junction v", fontsize=8.5)
+    ax.set_ylabel("robot B: fraction of a turn from v", fontsize=8.5)
+    ax.set_title(title, fontsize=10.5, weight="bold")
 
+
+def _legend(ax: Axes, handles: Sequence[Any]) -> None:
+    """The legend under the axes, past the tick labels and x label (0.62 inch)."""
+    height = ax.get_position().height * ax.get_figure().get_size_inches()[1]
+    ax.legend(handles=list(handles), loc="upper left", bbox_to_anchor=(-0.02, -0.6 / height),
+              fontsize=8, frameon=False, handlelength=2.2, borderaxespad=0.0)
+
+
+def _num(x: float | None) -> str:
+    """A fraction in [0, 1] as text, rounded down: "1.0" only when exactly 1."""
+    if x is None:
+        return "n/a"
+    if x == 1:
+        return "1.0"
+    return f"{math.floor(x * 1e4) / 1e4:.4f}"
+
+
+def _count(k: int) -> str:
+    return "none" if k == 0 else f"{k:,}"
+
+
+# -- the panels ----------------------------------------------------------------------------------
 
 def jump_map(ax: Axes, images: Mapping[str, np.ndarray], n_circles: int, delta: float,
              title: str | None = None):
-    """J(δ) over the slice, log colour scale; returns the image (for a colorbar)."""
-    from matplotlib.colors import LogNorm
+    """J(δ) over the slice, log colour scale, thin lines widened; returns the image.
 
-    jump = images["jump"]
-    positive = jump[np.isfinite(jump) & (jump > 0)]
+    The legend names the bright (jump) and dark (continuous) ends with the measured values.
+    """
+    from matplotlib.colors import LogNorm
+    from matplotlib.patches import Patch
+
+    jump, det = images["jump"], images["detected"]
+    finite = np.isfinite(jump)
+    positive = jump[finite & (jump > 0)]
     lo = max(float(positive.min()), delta * 1e-2) if positive.size else delta
     norm = LogNorm(vmin=lo, vmax=max(1.0, lo * 10))
-    shown = _pool(np.where(np.isfinite(jump), np.maximum(jump, lo), np.nan))
-    im = ax.imshow(shown, origin="lower", extent=(0, n_circles, 0, n_circles), norm=norm,
-                   cmap="magma", interpolation="nearest")
-    _frame(ax, n_circles, title or f"jump J(δ = {delta:g})")
+    shown, extent = _display(np.where(finite, np.maximum(jump, lo), np.nan), n_circles, grow=1)
+    im = ax.imshow(shown, origin="lower", extent=extent, norm=norm, cmap="magma",
+                   interpolation="nearest")
+    cmap = im.get_cmap()
+    handles = []
+    on, off = jump[finite & det], jump[finite & ~det]
+    if on.size:
+        handles.append(Patch(color=cmap(norm(float(on.min()))), label=(
+            f"bright: the path jumps, J ≥ {on.min():.2g} at every detected point")))
+    if off.size:
+        handles.append(Patch(color=cmap(norm(max(float(np.median(off)), lo))), label=(
+            f"dark: the path moves by about δ (median J = {np.median(off):.2g}, "
+            f"largest {off.max():.2g})")))
+    _layer(ax, np.isnan(images["domain"]), n_circles, _GREY, grow=0, zorder=3)
+    handles.append(Patch(fc=_GREY, ec=_GREY,
+                         label="grey: collision, both robots at the same point (skipped)"))
+    _legend(ax, handles)
+    _frame(ax, n_circles, title or f"How far the path moves when the start moves by δ = {delta:g}")
     return im
+
+
+def _layer(ax: Axes, mask: np.ndarray, n: int, color: str, grow: int, alpha: float = 1.0,
+           zorder: float = 2) -> None:
+    """A boolean image drawn in one colour where True (transparent elsewhere)."""
+    from matplotlib.colors import ListedColormap
+
+    shown, extent = _display(mask, n, grow=grow)
+    ax.imshow(np.where(shown > 0, 1.0, np.nan), origin="lower", extent=extent,
+              cmap=ListedColormap([color]), alpha=alpha, interpolation="nearest", zorder=zorder)
+
+
+def _mark(ax: Axes, mask: np.ndarray, n: int, marker: str, **style: Any) -> None:
+    """Loud markers at the display blocks of ``mask`` (a ring for "o", a cross otherwise)."""
+    shown, (lo, hi, _, _) = _display(mask, n)
+    r, c = np.nonzero(shown > 0)
+    step = (hi - lo) / shown.shape[0]
+    colors = ({"facecolors": "none", "edgecolors": _MISMATCH["color"]} if marker == "o"
+              else {"color": _MISMATCH["color"]})
+    ax.scatter(lo + (c + 0.5) * step, lo + (r + 0.5) * step, marker=marker, s=_MISMATCH["s"],
+               linewidths=_MISMATCH["linewidths"], zorder=_MISMATCH["zorder"], **colors,
+               **style)
+
+
+ZOOM_SAMPLES = 15
+"""Side of the magnified window of the detection map, in samples (a window on a vertex line)."""
+
+
+def _zoom(ax: Axes, images: Mapping[str, np.ndarray], n: int) -> bool:
+    """Magnify a window on the vertex line x = 1 (A at v), y ≈ 0.3: every sample as a dot.
+
+    Predicted samples get a wide blue disc, detected ones a black dot on top, the others a small
+    grey dot; mismatches a vermillion ring. Drawn only when a square has at least 4 windows'
+    worth of samples (R ≥ 4 · ZOOM_SAMPLES) and n ≥ 2. Returns whether it was drawn.
+    """
+    side = images["detected"].shape[0]
+    r = side // n
+    if n < 2 or r < 4 * ZOOM_SAMPLES:
+        return False
+    h = ZOOM_SAMPLES // 2
+    cols = np.arange(r - h, r + h + 1)
+    rows = np.arange(int(0.3 * r) - h, int(0.3 * r) + h + 1)
+    det = images["detected"][np.ix_(rows, cols)]
+    pred = images["predicted"][np.ix_(rows, cols)]
+    valid = np.isfinite(images["domain"][np.ix_(rows, cols)])
+    x, y = np.meshgrid(cols * n / side, rows * n / side)
+    inset = ax.inset_axes((1.14, 0.08, 0.74, 0.74), transform=ax.transData)
+    inset.scatter(x[pred], y[pred], s=150, color=_SKY, alpha=_PREDICTED_BAND["alpha"],
+                  linewidths=0)
+    inset.scatter(x[valid & ~det], y[valid & ~det], s=3, color=_GREY, linewidths=0)
+    inset.scatter(x[det], y[det], s=14, color=_BLACK, linewidths=0, zorder=3)
+    bad = det != pred
+    inset.scatter(x[bad], y[bad], s=60, facecolors="none", edgecolors=_VERMILLION,
+                  linewidths=1.8, zorder=4)
+    pad = 0.6 * n / side
+    inset.set_xlim(x.min() - pad, x.max() + pad)
+    inset.set_ylim(y.min() - pad, y.max() + pad)
+    inset.set_xticks([])
+    inset.set_yticks([])
+    inset.set_title("magnified:\none dot per sample", fontsize=7, pad=2, linespacing=1.0)
+    for spine in inset.spines.values():
+        spine.set_color(_GREY)
+    ax.indicate_inset_zoom(inset, edgecolor=_GREY, alpha=1.0, lw=1.0)
+    return True
 
 
 def detection_map(ax: Axes, images: Mapping[str, np.ndarray], n_circles: int,
                   title: str | None = None) -> dict[str, int]:
-    """Detected set (black) with the predicted set (cyan dots, on θ = 0) drawn over it.
+    """Predicted set as a wide translucent band, detected samples as black marks over it.
 
-    Disagreements are marked: red crosses where detected but not predicted, blue rings where
-    predicted but not detected. Returns the pixel counts.
+    Disagreements are loud vermillion marks: crosses where detected but not predicted, rings
+    where predicted but not detected; their legend entries are there even when empty ("none").
+    A magnified window shows the samples one by one (:func:`_zoom`). Returns the sample counts.
     """
-    from matplotlib.colors import ListedColormap
     from matplotlib.lines import Line2D
+    from matplotlib.patches import Patch
 
     det, pred = images["detected"], images["predicted"]
-    side = det.shape[0]
-    ax.imshow(_pool(det.astype(float)), origin="lower", extent=(0, n_circles, 0, n_circles),
-              cmap=ListedColormap(["white", _DETECTED]), vmin=0, vmax=1,
-              interpolation="nearest")
-    # The predicted pixels (on the lines θ_A = 0, θ_B = 0), pooled like the image and drawn
-    # every other one, so the detected pixels show between them.
-    shown = _pool(pred.astype(float)) > 0
-    rows, cols = np.nonzero(shown)
-    keep = (rows + cols) % 2 == 0
-    scale = n_circles / shown.shape[0]
-    ax.scatter((cols[keep] + 0.5) * scale, (rows[keep] + 0.5) * scale, s=1.5, marker="s",
-               color=_PREDICTED, linewidths=0, zorder=3)
     extra, missed = det & ~pred, pred & ~det
-    r, c = np.nonzero(extra)
-    ax.scatter((c + 0.5) / side * n_circles, (r + 0.5) / side * n_circles, s=14, marker="x",
-               color=_EXTRA, linewidths=0.8, zorder=4)
-    r, c = np.nonzero(missed)
-    ax.scatter((c + 0.5) / side * n_circles, (r + 0.5) / side * n_circles, s=14, marker="o",
-               facecolors="none", edgecolors=_MISSED, linewidths=0.8, zorder=4)
+    _layer(ax, pred, n_circles, _SKY, grow=4, alpha=_PREDICTED_BAND["alpha"])
+    _layer(ax, det, n_circles, _BLACK, grow=1, zorder=3)
+    _mark(ax, extra, n_circles, "x")
+    _mark(ax, missed, n_circles, "o")
     counts = {"detected": int(det.sum()), "predicted": int(pred.sum()),
               "detected_not_predicted": int(extra.sum()),
               "predicted_not_detected": int(missed.sum())}
-    handles = [Line2D([], [], color=_DETECTED, marker="s", ls="", label="detected"),
-               Line2D([], [], color=_PREDICTED, marker="s", ls="",
-                      label="predicted: exactly one robot at v"),
-               Line2D([], [], color=_EXTRA, marker="x", ls="",
-                      label=f"detected only ({counts['detected_not_predicted']})"),
-               Line2D([], [], color=_MISSED, marker="o", mfc="none", ls="",
-                      label=f"predicted only ({counts['predicted_not_detected']})")]
-    ax.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, -0.1), ncol=2,
-              fontsize=7, frameon=False)
-    _frame(ax, n_circles, title or "detected discontinuities, predicted set over them")
+    handles = [
+        Patch(**_PREDICTED_BAND, label=f"predicted jumps: one robot exactly at v "
+                                       f"({counts['predicted']:,} samples)"),
+        Line2D([], [], color=_BLACK, lw=3, marker="o", ms=4,
+               label=f"detected jumps ({counts['detected']:,} samples)"),
+        Line2D([], [], color=_VERMILLION, marker="x", ms=9, mew=2.2, ls="",
+               label=f"mismatch, detected but not predicted: "
+                     f"{_count(counts['detected_not_predicted'])}"),
+        Line2D([], [], color=_VERMILLION, marker="o", mfc="none", ms=9, mew=2.2, ls="",
+               label=f"mismatch, predicted but not detected: "
+                     f"{_count(counts['predicted_not_detected'])}")]
+    if _zoom(ax, images, n_circles):
+        handles.append(Line2D([], [], color=_GREY, marker="o", ms=3, ls="",
+                              label="magnified: a sampled start without a jump"))
+    _legend(ax, handles)
+    _frame(ax, n_circles, title or "Where the path jumps: detected (black) vs predicted (blue)")
     return counts
 
 
 def domain_map(ax: Axes, images: Mapping[str, np.ndarray], n_circles: int,
                title: str | None = None) -> None:
-    """The domains U', V', W' of the slice's pairs (:func:`~wedgejax.domain`)."""
+    """The planner's rules U', V', W' over the slice (:func:`~wedgejax.domain`), collisions white.
+
+    Rule boundaries (one sample wide) are widened by the max-pooling and one dilation, higher
+    rule on top; the skipped collision points are drawn over them.
+    """
     from matplotlib.colors import ListedColormap
     from matplotlib.patches import Patch
 
-    ax.imshow(_pool(images["domain"]), origin="lower", extent=(0, n_circles, 0, n_circles),
-              cmap=ListedColormap(DOMAIN_COLORS), vmin=-0.5, vmax=2.5, interpolation="nearest")
-    present = sorted({int(d) for d in np.unique(images["domain"]) if np.isfinite(d)})
-    ax.legend(handles=[Patch(color=DOMAIN_COLORS[d], label=("U'", "V'", "W'")[d])
-                       for d in present], loc="upper center", bbox_to_anchor=(0.5, -0.1),
-              ncol=3, fontsize=7, frameon=False)
-    _frame(ax, n_circles, title or "domains U', V', W'")
+    dom = images["domain"]
+    shown, extent = _display(dom, n_circles, grow=1)
+    ax.imshow(shown, origin="lower", extent=extent, cmap=ListedColormap(DOMAIN_COLORS),
+              vmin=-0.5, vmax=2.5, interpolation="nearest")
+    _layer(ax, np.isnan(dom), n_circles, _COLLISION, grow=1, zorder=3)
+    present = sorted({int(d) for d in np.unique(dom) if np.isfinite(d)})
+    handles = [Patch(fc=DOMAIN_COLORS[d], ec=_GREY, lw=0.5, label=RULES[d]) for d in present]
+    handles.append(Patch(fc=_COLLISION, ec=_GREY, lw=0.5,
+                         label="white: collision, both robots at the same point (not allowed)"))
+    _legend(ax, handles)
+    _frame(ax, n_circles, title or "Which rule of the planner applies")
 
 
-def scaling_plot(ax: Axes, scaling: Mapping[str, Any]) -> None:
-    """J(δ) against δ, log-log, for the named pairs of the analyzer's scaling sweep."""
-    deltas = np.asarray(scaling["deltas"])
-    for name, jumps in scaling["jump"].items():
-        ax.loglog(deltas, jumps, "o-", ms=3.5, lw=1.2, label=name)
-    ax.loglog(deltas, deltas, color="#94a3b8", ls="--", lw=1.0, label="J = δ (slope 1)")
-    ax.set_xlabel("perturbation size δ", fontsize=8)
-    ax.set_ylabel("jump J(δ)", fontsize=8)
+_SCALING_WORDS = {
+    "vertex (A at v)": "robot A exactly at the junction v",
+    "cross center (α = β)": "cross centre: A, B equally far from v on different circles",
+    "generic": "an ordinary start",
+    "near (v, v)": "both robots very close to v",
+}
+
+
+def _slope(deltas: np.ndarray, jumps: np.ndarray) -> float:
+    """Log-log slope of J(δ) between the two smallest δ (1: continuous, 0: a jump)."""
+    return float(np.log(jumps[-2] / jumps[-1]) / np.log(deltas[-2] / deltas[-1]))
+
+
+def scaling_plot(ax: Axes, scaling: Mapping[str, Any]) -> list[tuple[str, float]]:
+    """J(δ) against δ, log-log, for the named pairs of the analyzer's scaling sweep.
+
+    Each pair's legend entry says what it is in plain words and its slope between the two
+    smallest δ. Returns ``[(name, slope), ...]``.
+    """
+    deltas = np.asarray(scaling["deltas"], float)
+    styles = [(_VERMILLION, "o", "-"), (_BLUE, "s", "-"), (_GREEN, "^", "-"),
+              (_PURPLE, "D", "-."), (_ORANGE, "v", ":"), (_SKY, "P", "--")]
+    slopes = []
+    for k, (name, jumps) in enumerate(scaling["jump"].items()):
+        jumps = np.asarray(jumps, float)
+        slope = _slope(deltas, jumps)
+        slopes.append((name, slope))
+        color, marker, ls = styles[k % len(styles)]
+        verdict = "jumps" if slope < 0.5 else "continuous"
+        ax.loglog(deltas, jumps, marker=marker, ls=ls, ms=6, lw=2.2, color=color,
+                  label=f"{_SCALING_WORDS.get(name, name)}: slope {slope:.2f}, {verdict}")
+    ax.loglog(deltas, deltas, color=_GREY, ls="--", lw=1.6, label="J = δ: slope 1 (continuous)")
+    ax.set_xlabel("size δ of the nudge to the start (shrinking →)", fontsize=9)
+    ax.set_ylabel("how far the path moves, J(δ)", fontsize=9)
     ax.invert_xaxis()
-    ax.grid(True, which="major", color="#e2e8f0", lw=0.6)
-    ax.legend(fontsize=7, frameon=False)
-    ax.set_title("flat in δ: a discontinuity; slope 1: continuous", fontsize=9)
+    ax.grid(True, which="major", color="#E5E5E5", lw=0.8)
+    _legend(ax, ax.get_legend_handles_labels()[0])
+    ax.set_title("Flat line: a jump; slope 1: continuous", fontsize=10.5, weight="bold")
+    return slopes
 
+
+# -- headlines and captions ----------------------------------------------------------------------
+
+def headline(summary: Mapping[str, Any]) -> tuple[str, str]:
+    """The verdict of a run as (headline, sub-line), computed from :func:`summarize`'s numbers.
+
+    The headline counts the detected discontinuities on the predicted set with precision and
+    recall; the sub-line says in plain words whether the two sets agree.
+    """
+    tp, det, pred = summary["true_positives"], summary["discontinuous"], summary["predicted"]
+    line = (f"{tp:,} of {det:,} detected discontinuities lie on the predicted set; "
+            f"precision {_num(summary['precision'])}, recall {_num(summary['recall'])}")
+    n = summary.get("n_circles")
+    who = f"two robots on {n} circles" if n else "two robots on circles"
+    pairs = f"Over {summary['samples']:,} start/goal pairs of {who} joined at one point v"
+    fp, fn = det - tp, pred - tp
+    if fp == fn == 0 and det:
+        sub = (f"{pairs}, the planned path jumps exactly where one robot sits at v "
+               f"({pred:,} predicted, all found) and nowhere else.")
+    else:
+        sub = (f"{pairs}: {_count(fp)} jumps where none is predicted, {_count(fn)} predicted "
+               "jumps not found.")
+    return line, sub
+
+
+def _times(x: float | None) -> str:
+    return "n/a" if x is None else f"{x:.3g} × δ"
+
+
+def caption(summary: Mapping[str, Any]) -> str:
+    """The verdict in full: the headline, cross centres, and each rule's largest J/δ."""
+    line, sub = headline(summary)
+    return f"{line}. {sub} {_details(summary)}"
+
+
+def _details(summary: Mapping[str, Any]) -> str:
+    d2 = summary["deltas"][-1]
+    return (f"Predicted: a start or goal with exactly one robot within "
+            f"δ = {d2:g} of v. Cross centres (A and B on different circles, equally far from v) "
+            f"lie on a rule boundary but are no jump: there the path moves by at most "
+            f"{_times(summary['removable_max_ratio'])}. Within one rule of the planner the path "
+            f"moves by at most {_times(summary['U'])}, {_times(summary['V'])}, "
+            f"{_times(summary['W'])} (rules 1, 2, 3): each rule is continuous.")
+
+
+_JUMP_CAPTION = (
+    "Each point is a start: robot A at x, robot B at y (see the axes); the goal is fixed. "
+    "Colour: J, how far the whole planned path moves (its worst point, in turns along the "
+    "circles) when the start is nudged by δ = {delta:g} in several directions; log scale. "
+    "Bright lines are jumps; thin lines are drawn a few pixels wide so they stay visible.")
+
+_SCALING_CAPTION = (
+    "Each line is one start/goal pair; the start is nudged by δ (x axis, shrinking to the "
+    "right) and J is how far the whole path moves. A line that stays flat is a jump; one "
+    "parallel to the grey line shrinks with the nudge. Slopes are measured between the two "
+    "smallest δ. Close to v the path is steep but continuous: it moves a lot until δ is "
+    "smaller than the robots' distance to v.")
+
+
+def _agreement(counts: Mapping[str, int]) -> str:
+    fp, fn = counts["detected_not_predicted"], counts["predicted_not_detected"]
+    if fp == fn == 0:
+        return ("Every black mark lies inside the blue band and the band carries black all "
+                "along: detected = predicted.")
+    return (f"Vermillion marks are disagreements: {_count(fp)} jumps outside the band (crosses), "
+            f"{_count(fn)} band samples without a jump (rings).")
+
+
+def _detection_caption(counts: Mapping[str, int], goal: str) -> str:
+    return ("Each point is a start: robot A at x, robot B at y (see the axes); the goal is "
+            f"fixed at {goal}. Blue band: where the theory predicts a jump, one robot exactly "
+            "at the junction v (the edges of the squares). Black: where the analyzer measured "
+            "one, a move of the path that does not shrink with the nudge. "
+            + _agreement(counts))
+
+
+def _rules_caption(images: Mapping[str, np.ndarray], goal: str, general: bool = True) -> str:
+    """What the rule map of a slice shows; ``general`` starts with what the rules are."""
+    dom = images["domain"]
+    special = bool(np.any(dom[np.isfinite(dom)] == 2))
+    rules = ("The planner follows one of three rules, chosen by whether start and goal are "
+             f"special. {_SPECIAL} ") if general else ""
+    return (f"{rules}The goal {goal} is {'a' if special else 'not a'} special point, so the "
+            f"start decides between rules {'2 and 3' if special else '1 and 2'}. The rule "
+            "changes on the square edges (a robot at v: a real jump) and on the diagonals of "
+            "the squares with A, B on different circles (cross centres: the rule changes, the "
+            "path does not jump).")
+
+
+# -- figures -------------------------------------------------------------------------------------
 
 def _new_figure(size: tuple[float, float]) -> Figure:
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
 
-    fig = Figure(figsize=size, layout="constrained")
+    fig = Figure(figsize=size)
     FigureCanvasAgg(fig)
     return fig
 
 
-def _fmt(x: float | None, spec: str = ".4f") -> str:
-    return "n/a" if x is None else format(x, spec)
+def _wrap(text: str, width_in: float, size: float, bold: bool = False) -> str:
+    """``text`` wrapped to about ``width_in`` inches at font ``size`` (points)."""
+    per_char = size / 72 * (0.64 if bold else 0.56)
+    return textwrap.fill(text, max(30, int(width_in / per_char)))
 
 
-def caption(summary: Mapping[str, Any]) -> str:
-    """The proof picture's caption: what was sampled and the precision/recall found."""
-    groups = summary.get("groups", {})
+def _layout(col_in: float, title: tuple[str, str], captions: Sequence[str], side: float = 4.5,
+            legend_lines: int = 4) -> tuple[Figure, list[Axes]]:
+    """A figure with a headline and one column per caption: square plot, legend, caption.
+
+    Heights in inches: headline, title and top labels (0.75), the plot (``side``), ticks and
+    x label (0.62), legend (0.2 a line), caption (0.155 a line). The headline is also the
+    figure's label (``fig.get_label()``), used by :func:`save_maps` and the index.
+    """
+    ncols = len(captions)
+    width = col_in * ncols
+    head = _wrap(title[0], width - 0.4, 15, bold=True)
+    sub = _wrap(title[1], width - 0.6, 10.5)
+    nh, ns = head.count("\n") + 1, sub.count("\n") + 1
+    texts = [_wrap(c, col_in - 0.45, 8.5) for c in captions]
+    caption_in = 0.155 * max(t.count("\n") + 1 for t in texts) + 0.2
+    legend_in = 0.2 * legend_lines + 0.1
+    head_in = 0.2 + 0.27 * nh + 0.2 * ns + 0.15
+    height = head_in + 0.75 + side + 0.62 + legend_in + caption_in
+    fig = _new_figure((width, height))
+    fig.set_label(f"{title[0]}. {title[1]}")
+    fig.text(0.5, 1 - 0.2 / height, head, ha="center", va="top", fontsize=15, weight="bold")
+    fig.text(0.5, 1 - (0.25 + 0.27 * nh) / height, sub, ha="center", va="top", fontsize=10.5,
+             color="#333333")
+    axes = []
+    for k, text in enumerate(texts):
+        left = k * col_in + 0.85
+        bottom = 0.62 + legend_in + caption_in
+        axes.append(fig.add_axes((left / width, bottom / height, side / width, side / height)))
+        fig.text((k * col_in + 0.25) / width, caption_in / height, text, ha="left", va="top",
+                 fontsize=8.5, color="#222222")
+    return fig, axes
+
+
+def _colorbar(ax: Axes, im: Any) -> None:
+    """A slim colorbar right of a flat picture (past its circle labels)."""
+    fig = ax.get_figure()
+    box = ax.get_position()
+    w, _ = fig.get_size_inches()
+    cax = fig.add_axes((box.x1 + 0.42 / w, box.y0 + 0.1 * box.height, 0.14 / w, 0.8 * box.height))
+    fig.colorbar(im, cax=cax, label="J, how far the path moves (log scale)")
+
+
+def _rule_facts(summary: Mapping[str, Any]) -> str:
+    return (f"Measured over the whole run: at cross centres the path moves by at most "
+            f"{_times(summary['removable_max_ratio'])}; within one rule by at most "
+            f"{_times(summary['U'])}, {_times(summary['V'])}, {_times(summary['W'])} "
+            "(rules 1, 2, 3).")
+
+
+def _slice_headline(counts: Mapping[str, int], goal: str) -> tuple[str, str]:
+    det, pred = counts["detected"], counts["predicted"]
+    tp = det - counts["detected_not_predicted"]
+    precision = tp / det if det else None
+    recall = tp / pred if pred else None
+    return (f"{tp:,} of {det:,} detected discontinuities lie on the predicted set",
+            f"One slice: every start over the flat picture, goal {goal}; precision "
+            f"{_num(precision)}, recall {_num(recall)} ({pred:,} samples predicted).")
+
+
+def _counts(images: Mapping[str, np.ndarray]) -> dict[str, int]:
+    det, pred = images["detected"], images["predicted"]
+    return {"detected": int(det.sum()), "predicted": int(pred.sum()),
+            "detected_not_predicted": int((det & ~pred).sum()),
+            "predicted_not_detected": int((pred & ~det).sum())}
+
+
+def jump_figure(images: Mapping[str, np.ndarray], summary: Mapping[str, Any], n_circles: int,
+                goal: str) -> Figure:
+    """``analyzer_jump.png``: the jump map of one slice, headline from its measured values."""
+    jump, det = images["jump"], images["detected"]
+    finite = np.isfinite(jump)
+    on, off = jump[finite & det], jump[finite & ~det]
     d2 = summary["deltas"][-1]
-    counts = ", ".join(f"{name} {g['samples']:,}" for name, g in groups.items()
-                       if g["samples"])
-    parts = [
-        f"Detected set vs predicted set (P_i or P_f with exactly one robot at v, within "
-        f"δ₂ = {d2:g}): precision {_fmt(summary['precision'])}, recall "
-        f"{_fmt(summary['recall'])} over {summary['samples']:,} pairs"
-        + (f" ({counts})" if counts else "") + ".",
-        f"The cross-center lines α = β (node points, in V' on the domain map) are no "
-        f"discontinuities: there max J/δ = {_fmt(summary['removable_max_ratio'], '.3g')}.",
-        "Restricted to U', V', W': max J/δ = "
-        + ", ".join(_fmt(summary[k], ".3g") for k in "UVW") + ".",
-    ]
-    return " ".join(parts)
+    title = (f"The path jumps by at least {on.min():.2g} at the {on.size:,} detected samples"
+             if on.size else "No detected jump in this slice",
+             (f"Elsewhere it moves by at most {off.max():.2g} when the start is nudged by "
+              f"δ = {d2:g} (goal {goal}): a jump does not shrink with δ.") if off.size
+             else f"Goal {goal}, start nudged by δ = {d2:g}.")
+    fig, [ax] = _layout(7.2, title, [_JUMP_CAPTION.format(delta=d2)], legend_lines=3)
+    im = jump_map(ax, images, n_circles, d2)
+    _colorbar(ax, im)
+    return fig
+
+
+def detection_figure(images: Mapping[str, np.ndarray], n_circles: int, goal: str) -> Figure:
+    """``analyzer_detected.png``: detected vs predicted in one slice, headline from its counts."""
+    counts = _counts(images)
+    fig, [ax] = _layout(6.4, _slice_headline(counts, goal), [_detection_caption(counts, goal)],
+                        legend_lines=5)
+    detection_map(ax, images, n_circles)
+    return fig
+
+
+def domains_figure(images: Mapping[str, Mapping[str, np.ndarray]], goals: Mapping[str, str],
+                   summary: Mapping[str, Any], n_circles: int) -> Figure:
+    """``analyzer_domains.png``: the planner's rules in each slice, headline from the summary."""
+    title = (f"Three rules, each continuous: within rule 1, 2, 3 a nudge δ moves the path by "
+             f"at most {_times(summary['U'])}, {_times(summary['V'])}, {_times(summary['W'])}",
+             "A rule is chosen by whether start and goal are special: one robot exactly at v, "
+             "or the robots on different circles equally far from v (a cross centre).")
+    fig, axes = _layout(6.4, title, [_rules_caption(img, goals[name], general=False)
+                                     for name, img in images.items()], legend_lines=3)
+    for ax, (name, img) in zip(axes, images.items(), strict=True):
+        domain_map(ax, img, n_circles, f"Which rule applies, goal {goals[name]}")
+    return fig
+
+
+def scaling_figure(summary: Mapping[str, Any]) -> Figure:
+    """``analyzer_scaling.png``: J(δ) of the sweep's pairs, headline from their slopes."""
+    sweep = summary["scaling"]
+    slopes = [(name, _slope(np.asarray(sweep["deltas"], float), np.asarray(j, float)))
+              for name, j in sweep["jump"].items()]
+    jumping = [_SCALING_WORDS.get(name, name) for name, s in slopes if s < 0.5]
+    others = [s for _, s in slopes if s >= 0.5]
+    title = (f"{len(jumping)} of {len(slopes)} pairs {'keeps' if len(jumping) == 1 else 'keep'}"
+             " jumping as the nudge shrinks" + (f": {', '.join(jumping)}" if jumping else ""),
+             f"The other {len(others)} shrink with the nudge (slopes {min(others):.2f} to "
+             f"{max(others):.2f}; 1 means J proportional to δ): continuous." if others else
+             "None shrinks with the nudge.")
+    fig, [ax] = _layout(6.6, title, [_SCALING_CAPTION], legend_lines=len(slopes) + 1)
+    scaling_plot(ax, sweep)
+    return fig
 
 
 def proof_figure(images: Mapping[str, np.ndarray], summary: Mapping[str, Any], n_circles: int,
                  goal: str) -> Figure:
-    """Jump, detection and domains of the generic slice side by side, with the caption."""
-    fig = _new_figure((16.5, 6.6))
-    axes = fig.subplots(1, 3)
+    """``analyzer_proof.png``: jump, detection and rules of one slice under the run's verdict."""
     d2 = summary["deltas"][-1]
-    im = jump_map(axes[0], images, n_circles, d2, f"jump J(δ = {d2:g}) of P_i ↦ path(P_i, P_f)")
-    fig.colorbar(im, ax=axes[0], shrink=0.75, label="J (log scale)")
-    detection_map(axes[1], images, n_circles, "detected discontinuities (black), predicted set "
-                  "(cyan)")
-    domain_map(axes[2], images, n_circles, "domains of continuity U', V'")
-    fig.suptitle(f"The planner's instability set is exactly the j-point preimages (P_f = {goal})",
-                 fontsize=12)
-    fig.supxlabel(caption(summary), fontsize=8.5, wrap=True, color="#1e293b")
+    captions = [_JUMP_CAPTION.format(delta=d2), _detection_caption(_counts(images), goal),
+                _rules_caption(images, goal) + " " + _rule_facts(summary)]
+    fig, (a0, a1, a2) = _layout(6.7, headline(summary), captions, legend_lines=5)
+    im = jump_map(a0, images, n_circles, d2, "1. How far the path moves when the start is nudged")
+    _colorbar(a0, im)
+    detection_map(a1, images, n_circles, "2. Where it jumps: measured (black), predicted (blue)")
+    domain_map(a2, images, n_circles, "3. Which rule of the planner applies")
     return fig
 
 
-def save_maps(out: str | os.PathLike, slices: Mapping[str, tuple[AnalysisResult, int, str]],
-              summary: Mapping[str, Any], n_circles: int = 3, dpi: int = 120) -> list[str]:
-    """Write the analyzer's maps into ``out`` (see the module docstring); returns the paths.
+# -- the output folder ---------------------------------------------------------------------------
 
-    ``slices`` maps a name to ``(result, resolution, P_f text)``; ``"slice"`` (the generic P_f)
-    is required, ``"node_slice"`` (a node-point P_f) is added to the domain map when present.
+def map_index(entries: Sequence[tuple[str, str, str]], summary: Mapping[str, Any]) -> str:
+    """``index.html`` of the output folder: the verdict, then each (file, title, paragraph)."""
+    line, sub = headline(summary)
+    parts = ["<!doctype html>", '<html lang="en"><head><meta charset="utf-8">',
+             "<title>wedgejax analyzer maps</title>",
+             "<style>body{font-family:sans-serif;max-width:70em;margin:2em auto;line-height:1.45}"
+             "img{max-width:100%;border:1px solid #ddd}</style></head><body>",
+             f"<h1>{html.escape(line)}</h1>", f"<p>{html.escape(sub)}</p>"]
+    for name, title, text in entries:
+        parts += [f'<h2 id="{html.escape(name)}">{html.escape(title)}</h2>',
+                  f"<p>{html.escape(text)}</p>",
+                  f'<p><a href="{html.escape(name)}"><img src="{html.escape(name)}" '
+                  f'alt="{html.escape(title)}"></a></p>']
+    parts.append("</body></html>")
+    return "\n".join(parts) + "\n"
+
+
+_ABOUT = {
+    "analyzer_proof.png": ("The proof picture", (
+        "The three maps below side by side for one slice (the goal fixed, every start), under "
+        "the verdict of the whole run.")),
+    "analyzer_jump.png": ("How far the path moves", (
+        "Colour is how far the whole planned path moves when the start is nudged a little. "
+        "Bright lines are jumps: the path changes by a fixed amount however small the nudge.")),
+    "analyzer_detected.png": ("Detected and predicted jumps", (
+        "The jumps the analyzer measured (black) over the set where the theory predicts them "
+        "(blue band: one robot exactly at the junction v); disagreements are vermillion crosses "
+        "and rings.")),
+    "analyzer_domains.png": ("The planner's three rules", (
+        "The planner uses three rules, each continuous on its own; the rule changes where the "
+        "start or the goal is a special point.")),
+    "analyzer_scaling.png": ("Jump against nudge size", (
+        "How the jump J depends on the size δ of the nudge for a few start/goal pairs: flat "
+        "means a jump, slope 1 means continuous.")),
+}
+
+
+def save_maps(out: str | os.PathLike, slices: Mapping[str, tuple[AnalysisResult, int, str]],
+              summary: Mapping[str, Any], n_circles: int = 3, dpi: int = 100) -> list[str]:
+    """Write the analyzer's maps and ``index.html`` into ``out``; returns the paths written.
+
+    Args:
+        out: the output folder (created if missing).
+        slices: name → ``(result, resolution, P_f text)``; ``"slice"`` (a generic P_f) is
+            required, ``"node_slice"`` (a node-point P_f) joins the domain map when present.
+        summary: the run's summary (:func:`~wedgejax._analyze.summarize` numbers, with
+            ``"scaling"`` for the scaling map).
+        n_circles: n, the number of circles.
+        dpi: resolution of the PNGs.
+
+    Returns:
+        The paths of the PNGs (see the module docstring), then ``index.html``.
     """
     out = os.fspath(out)
     os.makedirs(out, exist_ok=True)
     images = {name: slice_images(r, res, n_circles) for name, (r, res, _) in slices.items()}
     goals = {name: text for name, (_, _, text) in slices.items()}
-    d2 = summary["deltas"][-1]
-    files = []
-
-    def save(fig: Figure, name: str) -> None:
+    figures = {
+        "analyzer_jump.png": lambda: jump_figure(images["slice"], summary, n_circles,
+                                                 goals["slice"]),
+        "analyzer_detected.png": lambda: detection_figure(images["slice"], n_circles,
+                                                          goals["slice"]),
+        "analyzer_domains.png": lambda: domains_figure(images, goals, summary, n_circles),
+        "analyzer_scaling.png": lambda: scaling_figure(summary),
+        "analyzer_proof.png": lambda: proof_figure(images["slice"], summary, n_circles,
+                                                   goals["slice"]),
+    }
+    if "scaling" not in summary:
+        del figures["analyzer_scaling.png"]
+    files, entries = [], []
+    for name, build in figures.items():
+        fig = build()
         path = os.path.join(out, name)
-        fig.savefig(path, dpi=dpi, metadata={"Title": name, "Description": caption(summary)})
+        fig.savefig(path, dpi=dpi, metadata={"Title": name, "Description": fig.get_label()})
         files.append(path)
-
-    fig = _new_figure((7.4, 6.4))
-    ax = fig.subplots()
-    im = jump_map(ax, images["slice"], n_circles, d2,
-                  f"jump J(δ = {d2:g}) of P_i ↦ path(P_i, P_f), P_f = {goals['slice']}")
-    fig.colorbar(im, ax=ax, shrink=0.8, label="J (log scale)")
-    save(fig, "analyzer_jump.png")
-
-    fig = _new_figure((7.0, 7.4))
-    detection_map(fig.subplots(), images["slice"], n_circles,
-                  f"detected discontinuities, P_f = {goals['slice']}")
-    save(fig, "analyzer_detected.png")
-
-    fig = _new_figure((6.4 * len(images), 7.6))
-    axes = np.atleast_1d(fig.subplots(1, len(images)))
-    for ax, (name, img) in zip(axes, images.items(), strict=True):
-        domain_map(ax, img, n_circles, f"domains, P_f = {goals[name]}")
-    save(fig, "analyzer_domains.png")
-
-    if "scaling" in summary:
-        fig = _new_figure((6.4, 4.8))
-        scaling_plot(fig.subplots(), summary["scaling"])
-        save(fig, "analyzer_scaling.png")
-
-    save(proof_figure(images["slice"], summary, n_circles, goals["slice"]), "analyzer_proof.png")
-    return files
+        heading, about = _ABOUT[name]
+        facts = _details(summary) if name == "analyzer_proof.png" else fig.get_label()
+        entries.append((name, heading, f"{about} {facts}"))
+    entries.insert(0, entries.pop())                  # the proof picture first
+    path = os.path.join(out, "index.html")
+    with open(path, "w", encoding="utf-8") as fh:
+        fh.write(map_index(entries, summary))
+    return [*files, path]

@@ -252,3 +252,225 @@ def test_edges_in_flat_picture_join_node_images():
             assert np.min(np.abs(images[m] - end).sum(-1)) < 1e-9
     # A j-point has an image on each square edge its robot at v may lie on: 2 per circle.
     assert [len(p) for p in images] == [6] * 6 + [1] * 6
+
+
+# -- the analyzer's maps ---------------------------------------------------------------------------
+# Synthetic slices (no planning): the predicted set of slice_grid (exactly one robot at v), the
+# detected set equal to it except where a test plants a mismatch; summaries from summarize().
+
+GOAL, NODE = "A=2:0.35,B=3:0.80", "A=2:0.375,B=3:0.625"
+DELTAS = (1e-3, 1e-4)
+
+
+def _slice(resolution: int = 8, extra=(), missed=(), node: bool = False):
+    import wedgejax
+
+    start, goal, valid = wedgejax.slice_grid(Config.parse(NODE if node else GOAL), resolution, 3)
+    angle = np.asarray(start.angle)
+    predicted = valid & (np.sum(angle == 0, -1) == 1)
+    discontinuous = predicted.copy()
+    discontinuous[list(extra)] = True
+    discontinuous[list(missed)] = False
+    jump = np.stack([np.where(discontinuous, 0.8, 2e-3), np.where(discontinuous, 0.8, 2e-4)], -1)
+    jump[~valid] = np.nan
+    size = valid.shape[0]
+    return wedgejax.AnalysisResult(
+        start=start, goal=goal, jump=jump, discontinuous=discontinuous & valid,
+        predicted=predicted, domain=predicted.astype(int) + int(node),
+        kind=np.zeros((size, 2), int), valid=valid, directions=np.full((size, 2), 12),
+        perturbed=np.tile([True, False], (size, 1)), restricted=np.zeros(size, bool),
+        deltas=DELTAS)
+
+
+def _summary(result) -> dict:
+    import wedgejax
+
+    summary = wedgejax.summarize(result)
+    summary.update(n_circles=3, scaling={
+        "deltas": [1e-1, 1e-2, 1e-3, 1e-4],
+        "jump": {"vertex (A at v)": [1.0, 1.0, 1.0, 1.0], "generic": [0.2, 0.02, 2e-3, 2e-4]}})
+    for key in ("U", "V", "W", "removable_max_ratio"):
+        summary[key] = summary[key] or 1.5
+    return summary
+
+
+def _generic_index(result) -> int:
+    """A valid sample far from the vertex lines (a mismatch planted there stands out)."""
+    angle = np.asarray(result.start.angle)
+    return int(np.flatnonzero(np.asarray(result.valid) & np.all(np.abs(angle - 0.5) < 0.2, -1)
+                              & ~np.asarray(result.predicted))[0])
+
+
+@pytest.fixture(scope="module")
+def maps():
+    from wedgejax.render import maps
+
+    return maps
+
+
+def _panels(fig):
+    """The plot axes of a figure (colorbars excluded; insets and secondary axes are children)."""
+    return [ax for ax in fig.axes if ax.get_label() != "<colorbar>"]
+
+
+def test_every_map_has_a_headline_title_and_legend(maps):
+    result = _slice()
+    images, node = maps.slice_images(result, 8), maps.slice_images(_slice(node=True), 8)
+    summary = _summary(result)
+    figures = {"jump": (maps.jump_figure(images, summary, 3, GOAL), 1),
+               "detected": (maps.detection_figure(images, 3, GOAL), 1),
+               "domains": (maps.domains_figure({"slice": images, "node_slice": node},
+                                               {"slice": GOAL, "node_slice": NODE}, summary, 3),
+                           2),
+               "scaling": (maps.scaling_figure(summary), 1),
+               "proof": (maps.proof_figure(images, summary, 3, GOAL), 3)}
+    for name, (fig, count) in figures.items():
+        assert fig.get_label() and fig.get_label() in {
+            f"{a.get_text()}. {b.get_text()}".replace("\n", " ")
+            for a in fig.texts for b in fig.texts}, name          # the headline is drawn
+        panels = _panels(fig)
+        assert len(panels) == count, name
+        for ax in panels:
+            assert ax.get_title(), name
+            legend = ax.get_legend()
+            assert legend is not None, name
+            labels = [t.get_text() for t in legend.get_texts()]
+            assert labels and all(labels), name
+            assert len(labels) == len(legend.legend_handles), name
+        assert sum(len(t.get_text()) > 120 for t in fig.texts) >= count, name   # captions
+    rules = [t.get_text() for ax in _panels(figures["domains"][0])
+             for t in ax.get_legend().get_texts()]
+    assert any(r.startswith("rule 1 (U')") for r in rules)
+    assert any(r.startswith("rule 3 (W')") for r in rules)
+    assert any("collision" in r for r in rules)
+
+
+def test_headline_is_computed_from_the_summary(maps):
+    summary = _summary(_slice())
+    line, sub = maps.headline(summary)
+    n = summary["discontinuous"]
+    assert line == (f"{n:,} of {n:,} detected discontinuities lie on the predicted set; "
+                    "precision 1.0, recall 1.0")
+    assert "nowhere else" in sub and f"{summary['samples']:,}" in sub
+    changed = dict(summary, true_positives=15_000, discontinuous=15_002, predicted=15_001,
+                   precision=15_000 / 15_002, recall=15_000 / 15_001, samples=1_234_567)
+    line, sub = maps.headline(changed)
+    assert line == ("15,000 of 15,002 detected discontinuities lie on the predicted set; "
+                    "precision 0.9998, recall 0.9999")            # rounded down, never 1.0
+    assert "1,234,567" in sub and "2 jumps where none is predicted" in sub
+    assert "1 predicted jumps not found" in sub and "nowhere else" not in sub
+    fig = maps.proof_figure(maps.slice_images(_slice(), 8), changed, 3, GOAL)
+    assert fig.get_label().startswith("15,000 of 15,002 detected")
+    assert any(t.get_text().startswith("15,000 of 15,002") for t in fig.texts)
+    flat = dict(summary, scaling={"deltas": [1e-1, 1e-2], "jump": {"a": [1.0, 1.0],
+                                                                   "b": [0.5, 0.5]}})
+    assert maps.scaling_figure(flat).get_label() == (
+        "2 of 2 pairs keep jumping as the nudge shrinks: a, b. None shrinks with the nudge.")
+    assert maps.scaling_figure(summary).get_label().startswith(
+        "1 of 2 pairs keeps jumping as the nudge shrinks: robot A exactly at the junction v")
+
+
+def _vermillion_offsets(ax) -> np.ndarray:
+    from matplotlib.colors import to_rgba
+
+    loud = np.array(to_rgba("#D55E00"))
+    found = []
+    for coll in ax.collections:
+        colors = np.concatenate([coll.get_facecolors(), coll.get_edgecolors()])
+        if len(coll.get_offsets()) and any(np.allclose(c, loud) for c in colors):
+            found.append(np.asarray(coll.get_offsets()))
+    return np.concatenate(found) if found else np.zeros((0, 2))
+
+
+def test_mismatches_are_drawn_loud_and_listed(maps):
+    from matplotlib.figure import Figure
+
+    clean = _slice()
+    ax = Figure().add_subplot()
+    counts = maps.detection_map(ax, maps.slice_images(clean, 8), 3)
+    labels = [t.get_text() for t in ax.get_legend().get_texts()]
+    assert "mismatch, detected but not predicted: none" in labels
+    assert "mismatch, predicted but not detected: none" in labels
+    assert counts["detected_not_predicted"] == counts["predicted_not_detected"] == 0
+    assert len(_vermillion_offsets(ax)) == 0
+
+    fp = _generic_index(clean)
+    fn = int(np.flatnonzero(np.asarray(clean.predicted))[5])      # on the row θ_B = 0
+    assert np.asarray(clean.start.angle[fn])[1] == 0
+    bad = _slice(extra=[fp], missed=[fn])
+    ax = Figure().add_subplot()
+    counts = maps.detection_map(ax, maps.slice_images(bad, 8), 3)
+    labels = [t.get_text() for t in ax.get_legend().get_texts()]
+    assert "mismatch, detected but not predicted: 1" in labels
+    assert "mismatch, predicted but not detected: 1" in labels
+    marks = _vermillion_offsets(ax)
+    planted = []
+    for i in (fp, fn):
+        circle, angle = np.asarray(bad.start.circle[i]), np.asarray(bad.start.angle[i])
+        planted.append(circle + angle)
+    planted.append(planted[-1] + [0, 3])       # B at v: drawn at y = 0 and y = 3 (θ = 1 is v)
+    for where in planted:       # a mark within one sample of each planted mismatch, no other
+        assert np.min(np.abs(marks - where).max(-1)) <= 1 / 8 + 1e-9
+    assert len(marks) == len(planted)
+    summary = _summary(bad)
+    assert maps.headline(summary)[0].startswith(
+        f"{summary['discontinuous'] - 1:,} of {summary['discontinuous']:,}")
+
+
+def test_magnified_window_shows_each_sample(maps):
+    from matplotlib.figure import Figure
+
+    res = 4 * maps.ZOOM_SAMPLES
+    ax = Figure().add_subplot()
+    maps.detection_map(ax, maps.slice_images(_slice(res), res), 3)
+    [inset] = [a for a in ax.child_axes if a.get_label() == "magnified"]
+    sizes = [len(c.get_offsets()) for c in inset.collections]
+    k = maps.ZOOM_SAMPLES
+    assert sizes[0] == sizes[2] == k           # predicted and detected: the line x = 1
+    assert sizes[1] == k * k - k               # every other sample of the window
+    assert sizes[3] == 0                       # no mismatch
+    ax = Figure().add_subplot()
+    maps.detection_map(ax, maps.slice_images(_slice(), 8), 3)
+    assert not [a for a in ax.child_axes if a.get_label() == "magnified"]   # too coarse to magnify
+
+
+def test_thin_lines_survive_pooling(maps):
+    side = 3 * 300
+    line = np.zeros((side, side), bool)
+    line[:, 300] = True                                       # θ_A = 0 on circle 2: x = 1
+    shown, (lo, hi, _, _) = maps._display(line, 3, grow=1, max_pixels=maps.MAX_PIXELS)
+    assert shown.shape[0] <= maps.MAX_PIXELS + 2
+    step = (hi - lo) / shown.shape[1]
+    cols = np.flatnonzero(np.nanmax(shown, 0) > 0)
+    assert len(cols) == 3                                     # widened to 3 display pixels
+    centre = lo + (cols.mean() + 0.5) * step
+    assert abs(centre - 1.0) < step                           # and centred on the line
+    first = np.zeros((side, side), bool)
+    first[:, 0] = True                                        # x = 0 is v, so is x = 3
+    shown, (lo, hi, _, _) = maps._display(first, 3)
+    step = (hi - lo) / shown.shape[1]
+    cols = np.flatnonzero(np.nanmax(shown, 0) > 0)
+    assert lo + cols.min() * step < 0 < lo + (cols.min() + 1) * step
+    assert lo + cols.max() * step < 3 < lo + (cols.max() + 1) * step
+
+
+def test_save_maps_writes_every_map_and_an_index(maps, tmp_path):
+    result = _slice()
+    summary = _summary(result)
+    paths = maps.save_maps(tmp_path, {"slice": (result, 8, GOAL),
+                                      "node_slice": (_slice(node=True), 8, NODE)}, summary, dpi=40)
+    names = [Path(p).name for p in paths]
+    pngs = [f"analyzer_{k}.png" for k in ("jump", "detected", "domains", "scaling", "proof")]
+    assert names == [*pngs, "index.html"]
+    index = (tmp_path / "index.html").read_text(encoding="utf-8")
+    assert f"<h1>{maps.headline(summary)[0]}</h1>" in index
+    for name in pngs:
+        assert index.count(f'src="{name}"') == 1
+        with Image.open(tmp_path / name) as im:
+            assert im.text["Title"] == name
+            assert im.text["Description"]
+            pixels = np.asarray(im.convert("L"), float)
+        assert pixels.std() > 10
+        assert (tmp_path / name).stat().st_size < 500_000
+    with pytest.raises(ValueError, match="R=9 has 729 samples, got 576"):
+        maps.save_maps(tmp_path, {"slice": (result, 9, GOAL)}, summary)

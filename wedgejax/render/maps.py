@@ -243,7 +243,7 @@ def _zoom(ax: Axes, images: Mapping[str, np.ndarray], n: int) -> bool:
     pred = images["predicted"][np.ix_(rows, cols)]
     valid = np.isfinite(images["domain"][np.ix_(rows, cols)])
     x, y = np.meshgrid(cols * n / side, rows * n / side)
-    inset = ax.inset_axes((1.14, 0.08, 0.74, 0.74), transform=ax.transData)
+    inset = ax.inset_axes((1.14, 0.08, 0.74, 0.74), transform=ax.transData, label="magnified")
     inset.scatter(x[pred], y[pred], s=150, color=_SKY, alpha=_PREDICTED_BAND["alpha"],
                   linewidths=0)
     inset.scatter(x[valid & ~det], y[valid & ~det], s=3, color=_GREY, linewidths=0)
@@ -509,7 +509,8 @@ def _colorbar(ax: Axes, im: Any) -> None:
     fig = ax.get_figure()
     box = ax.get_position()
     w, _ = fig.get_size_inches()
-    cax = fig.add_axes((box.x1 + 0.42 / w, box.y0 + 0.1 * box.height, 0.14 / w, 0.8 * box.height))
+    cax = fig.add_axes((box.x1 + 0.42 / w, box.y0 + 0.1 * box.height, 0.14 / w, 0.8 * box.height),
+                       label="<colorbar>")
     fig.colorbar(im, cax=cax, label="J, how far the path moves (log scale)")
 
 

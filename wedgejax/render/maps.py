@@ -37,7 +37,7 @@ if TYPE_CHECKING:
 
 __all__ = ["slice_images", "jump_map", "detection_map", "domain_map", "scaling_plot",
            "jump_figure", "detection_figure", "domains_figure", "scaling_figure",
-           "proof_figure", "headline", "caption", "map_index", "save_maps", "DOMAIN_COLORS",
+           "proof_figure", "headline", "caption", "save_maps", "DOMAIN_COLORS",
            "RULES"]
 
 # Okabe–Ito colours.
@@ -66,10 +66,20 @@ detection, the highest domain of its block."""
 
 def slice_images(result: AnalysisResult, resolution: int, n_circles: int = 3
                  ) -> dict[str, np.ndarray]:
-    """Per-sample arrays of a :func:`~wedgejax._sampling.slice_grid` result as (nR, nR) images.
+    """Per-sample arrays of a :func:`~wedgejax._sampling.slice_grid` result as images.
 
-    Returns ``jump`` (J at the smallest δ, NaN at skipped points), ``detected``, ``predicted``
-    (bool) and ``domain`` (float, NaN at skipped points); row = θ_B, column = θ_A.
+    Args:
+        result: the analysis of the slice's nR · nR starts, in the grid's order.
+        resolution: R, samples per square side.
+        n_circles: n.
+
+    Returns:
+        ``jump`` (J at the smallest δ, NaN at skipped points), ``detected``, ``predicted``
+        (bool) and ``domain`` (float, NaN at skipped points), each ``(nR, nR)``; row = θ_B,
+        column = θ_A.
+
+    Raises:
+        ValueError: ``result`` does not have (nR)² samples.
     """
     side = int(n_circles) * int(resolution)
     if result.size != side * side:
@@ -166,9 +176,19 @@ def _count(k: int) -> str:
 
 def jump_map(ax: Axes, images: Mapping[str, np.ndarray], n_circles: int, delta: float,
              title: str | None = None):
-    """J(δ) over the slice, log colour scale, thin lines widened; returns the image.
+    """J(δ) over the slice, log colour scale, thin lines widened, collisions grey.
 
     The legend names the bright (jump) and dark (continuous) ends with the measured values.
+
+    Args:
+        ax: the axes to draw on.
+        images: the slice's images (:func:`slice_images`), each ``(nR, nR)``.
+        n_circles: n.
+        delta: the δ of ``images["jump"]``.
+        title: the panel's title (a default says what is shown).
+
+    Returns:
+        The image artist, for a colorbar.
     """
     from matplotlib.colors import LogNorm
     from matplotlib.patches import Patch
@@ -189,7 +209,7 @@ def jump_map(ax: Axes, images: Mapping[str, np.ndarray], n_circles: int, delta: 
             f"bright: the path jumps, J ≥ {on.min():.2g} at every detected point")))
     if off.size:
         handles.append(Patch(color=cmap(norm(max(float(np.median(off)), lo))), label=(
-            f"dark: the path moves by about δ (median J = {np.median(off):.2g}, "
+            f"dark: the path moves little (median J = {np.median(off):.2g}, "
             f"largest {off.max():.2g})")))
     _layer(ax, np.isnan(images["domain"]), n_circles, _GREY, grow=0, zorder=3)
     handles.append(Patch(fc=_GREY, ec=_GREY,
@@ -269,7 +289,17 @@ def detection_map(ax: Axes, images: Mapping[str, np.ndarray], n_circles: int,
 
     Disagreements are loud vermillion marks: crosses where detected but not predicted, rings
     where predicted but not detected; their legend entries are there even when empty ("none").
-    A magnified window shows the samples one by one (:func:`_zoom`). Returns the sample counts.
+    A magnified window shows the samples one by one (when R ≥ 4 · :data:`ZOOM_SAMPLES`).
+
+    Args:
+        ax: the axes to draw on.
+        images: the slice's images (:func:`slice_images`), each ``(nR, nR)``.
+        n_circles: n.
+        title: the panel's title.
+
+    Returns:
+        Sample counts: ``detected``, ``predicted``, ``detected_not_predicted``,
+        ``predicted_not_detected``.
     """
     from matplotlib.lines import Line2D
     from matplotlib.patches import Patch
@@ -308,6 +338,12 @@ def domain_map(ax: Axes, images: Mapping[str, np.ndarray], n_circles: int,
 
     Rule boundaries (one sample wide) are widened by the max-pooling and one dilation, higher
     rule on top; the skipped collision points are drawn over them.
+
+    Args:
+        ax: the axes to draw on.
+        images: the slice's images (:func:`slice_images`), each ``(nR, nR)``.
+        n_circles: n.
+        title: the panel's title.
     """
     from matplotlib.colors import ListedColormap
     from matplotlib.patches import Patch
@@ -342,7 +378,15 @@ def scaling_plot(ax: Axes, scaling: Mapping[str, Any]) -> list[tuple[str, float]
     """J(δ) against δ, log-log, for the named pairs of the analyzer's scaling sweep.
 
     Each pair's legend entry says what it is in plain words and its slope between the two
-    smallest δ. Returns ``[(name, slope), ...]``.
+    smallest δ (about 0: a jump, about 1: continuous).
+
+    Args:
+        ax: the axes to draw on.
+        scaling: ``{"deltas": [...], "jump": {name: [J per δ]}}``
+            (:func:`~wedgejax._analyze.scaling`).
+
+    Returns:
+        ``[(name, slope), ...]``.
     """
     deltas = np.asarray(scaling["deltas"], float)
     styles = [(_VERMILLION, "o", "-"), (_BLUE, "s", "-"), (_GREEN, "^", "-"),
@@ -372,7 +416,15 @@ def headline(summary: Mapping[str, Any]) -> tuple[str, str]:
     """The verdict of a run as (headline, sub-line), computed from :func:`summarize`'s numbers.
 
     The headline counts the detected discontinuities on the predicted set with precision and
-    recall; the sub-line says in plain words whether the two sets agree.
+    recall (rounded down: "1.0" only when exact); the sub-line says in plain words whether the
+    two sets agree.
+
+    Args:
+        summary: ``samples``, ``discontinuous``, ``predicted``, ``true_positives``,
+            ``precision``, ``recall`` (None: undefined) and optionally ``n_circles``.
+
+    Returns:
+        ``(headline, sub_line)``.
     """
     tp, det, pred = summary["true_positives"], summary["discontinuous"], summary["predicted"]
     line = (f"{tp:,} of {det:,} detected discontinuities lie on the predicted set; "
@@ -391,11 +443,19 @@ def headline(summary: Mapping[str, Any]) -> tuple[str, str]:
 
 
 def _times(x: float | None) -> str:
-    return "n/a" if x is None else f"{x:.3g} × δ"
+    return "n/a" if x is None else f"{x:.3g}\u00a0×\u00a0δ"      # no line break inside
 
 
 def caption(summary: Mapping[str, Any]) -> str:
-    """The verdict in full: the headline, cross centres, and each rule's largest J/δ."""
+    """The verdict in full: the headline, cross centres, and each rule's largest J/δ.
+
+    Args:
+        summary: the :func:`headline` numbers, ``deltas``, ``removable_max_ratio``, ``U``,
+            ``V``, ``W``.
+
+    Returns:
+        A paragraph of plain text.
+    """
     line, sub = headline(summary)
     return f"{line}. {sub} {_details(summary)}"
 
@@ -411,9 +471,11 @@ def _details(summary: Mapping[str, Any]) -> str:
 
 
 _JUMP_CAPTION = (
+    "The planner computes a collision-free motion of both robots from a start to a goal. "
     "Each point is a start: robot A at x, robot B at y (see the axes); the goal is fixed. "
     "Colour: J, how far the whole planned path moves (its worst point, in turns along the "
-    "circles) when the start is nudged by δ = {delta:g} in several directions; log scale. "
+    "circles) when the start is nudged by δ\u00a0=\u00a0{delta:g} in several directions; log "
+    "scale. "
     "Bright lines are jumps; thin lines are drawn a few pixels wide so they stay visible.")
 
 _SCALING_CAPTION = (
@@ -540,7 +602,17 @@ def _counts(images: Mapping[str, np.ndarray]) -> dict[str, int]:
 
 def jump_figure(images: Mapping[str, np.ndarray], summary: Mapping[str, Any], n_circles: int,
                 goal: str) -> Figure:
-    """``analyzer_jump.png``: the jump map of one slice, headline from its measured values."""
+    """``analyzer_jump.png``: the jump map of one slice, headline from its measured values.
+
+    Args:
+        images: the slice's images (:func:`slice_images`).
+        summary: the run's summary (``deltas`` and the :func:`caption` numbers).
+        n_circles: n.
+        goal: the slice's P_f as text.
+
+    Returns:
+        A matplotlib Figure on an Agg canvas; its label is the headline.
+    """
     jump, det = images["jump"], images["detected"]
     finite = np.isfinite(jump)
     on, off = jump[finite & det], jump[finite & ~det]
@@ -548,7 +620,7 @@ def jump_figure(images: Mapping[str, np.ndarray], summary: Mapping[str, Any], n_
     title = (f"The path jumps by at least {on.min():.2g} at the {on.size:,} detected samples"
              if on.size else "No detected jump in this slice",
              (f"Elsewhere it moves by at most {off.max():.2g} when the start is nudged by "
-              f"δ = {d2:g} (goal {goal}): a jump does not shrink with δ.") if off.size
+              f"δ\u00a0=\u00a0{d2:g} (goal {goal}): a jump does not shrink with δ.") if off.size
              else f"Goal {goal}, start nudged by δ = {d2:g}.")
     fig, [ax] = _layout(7.2, title, [_JUMP_CAPTION.format(delta=d2)], legend_lines=3)
     im = jump_map(ax, images, n_circles, d2)
@@ -557,7 +629,16 @@ def jump_figure(images: Mapping[str, np.ndarray], summary: Mapping[str, Any], n_
 
 
 def detection_figure(images: Mapping[str, np.ndarray], n_circles: int, goal: str) -> Figure:
-    """``analyzer_detected.png``: detected vs predicted in one slice, headline from its counts."""
+    """``analyzer_detected.png``: detected vs predicted in one slice, headline from its counts.
+
+    Args:
+        images: the slice's images (:func:`slice_images`).
+        n_circles: n.
+        goal: the slice's P_f as text.
+
+    Returns:
+        A matplotlib Figure on an Agg canvas; its label is the headline.
+    """
     counts = _counts(images)
     fig, [ax] = _layout(6.4, _slice_headline(counts, goal), [_detection_caption(counts, goal)],
                         legend_lines=5)
@@ -567,7 +648,17 @@ def detection_figure(images: Mapping[str, np.ndarray], n_circles: int, goal: str
 
 def domains_figure(images: Mapping[str, Mapping[str, np.ndarray]], goals: Mapping[str, str],
                    summary: Mapping[str, Any], n_circles: int) -> Figure:
-    """``analyzer_domains.png``: the planner's rules in each slice, headline from the summary."""
+    """``analyzer_domains.png``: the planner's rules in each slice, headline from the summary.
+
+    Args:
+        images: slice name → its images (:func:`slice_images`), one panel each.
+        goals: slice name → its P_f as text.
+        summary: the run's summary (``U``, ``V``, ``W``).
+        n_circles: n.
+
+    Returns:
+        A matplotlib Figure on an Agg canvas; its label is the headline.
+    """
     title = (f"Three rules, each continuous: within rule 1, 2, 3 a nudge δ moves the path by "
              f"at most {_times(summary['U'])}, {_times(summary['V'])}, {_times(summary['W'])}",
              "A rule is chosen by whether start and goal are special: one robot exactly at v, "
@@ -580,7 +671,14 @@ def domains_figure(images: Mapping[str, Mapping[str, np.ndarray]], goals: Mappin
 
 
 def scaling_figure(summary: Mapping[str, Any]) -> Figure:
-    """``analyzer_scaling.png``: J(δ) of the sweep's pairs, headline from their slopes."""
+    """``analyzer_scaling.png``: J(δ) of the sweep's pairs, headline from their slopes.
+
+    Args:
+        summary: the run's summary with ``scaling`` (see :func:`scaling_plot`).
+
+    Returns:
+        A matplotlib Figure on an Agg canvas; its label is the headline.
+    """
     sweep = summary["scaling"]
     slopes = [(name, _slope(np.asarray(sweep["deltas"], float), np.asarray(j, float)))
               for name, j in sweep["jump"].items()]
@@ -598,7 +696,17 @@ def scaling_figure(summary: Mapping[str, Any]) -> Figure:
 
 def proof_figure(images: Mapping[str, np.ndarray], summary: Mapping[str, Any], n_circles: int,
                  goal: str) -> Figure:
-    """``analyzer_proof.png``: jump, detection and rules of one slice under the run's verdict."""
+    """``analyzer_proof.png``: jump, detection and rules of one slice under the run's verdict.
+
+    Args:
+        images: the slice's images (:func:`slice_images`).
+        summary: the run's summary (``deltas`` and the :func:`caption` numbers).
+        n_circles: n.
+        goal: the slice's P_f as text.
+
+    Returns:
+        A matplotlib Figure on an Agg canvas; its label is the headline.
+    """
     d2 = summary["deltas"][-1]
     captions = [_JUMP_CAPTION.format(delta=d2), _detection_caption(_counts(images), goal),
                 _rules_caption(images, goal) + " " + _rule_facts(summary)]
@@ -612,7 +720,7 @@ def proof_figure(images: Mapping[str, np.ndarray], summary: Mapping[str, Any], n
 
 # -- the output folder ---------------------------------------------------------------------------
 
-def map_index(entries: Sequence[tuple[str, str, str]], summary: Mapping[str, Any]) -> str:
+def _index_html(entries: Sequence[tuple[str, str, str]], summary: Mapping[str, Any]) -> str:
     """``index.html`` of the output folder: the verdict, then each (file, title, paragraph)."""
     line, sub = headline(summary)
     parts = ["<!doctype html>", '<html lang="en"><head><meta charset="utf-8">',
@@ -693,5 +801,5 @@ def save_maps(out: str | os.PathLike, slices: Mapping[str, tuple[AnalysisResult,
     entries.insert(0, entries.pop())                  # the proof picture first
     path = os.path.join(out, "index.html")
     with open(path, "w", encoding="utf-8") as fh:
-        fh.write(map_index(entries, summary))
+        fh.write(_index_html(entries, summary))
     return [*files, path]

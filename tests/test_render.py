@@ -421,8 +421,15 @@ def test_magnified_window_shows_each_sample(maps):
     from matplotlib.figure import Figure
 
     res = 4 * maps.ZOOM_SAMPLES
+    side = 3 * res
+    at_v = np.arange(side) % res == 0                         # θ = 0 columns / rows
+    predicted = at_v[None, :] ^ at_v[:, None]                 # exactly one robot at v
+    collision = np.eye(side, dtype=bool) | (at_v[None, :] & at_v[:, None])
+    images = {"detected": predicted & ~collision, "predicted": predicted & ~collision,
+              "domain": np.where(collision, np.nan, predicted.astype(float)),
+              "jump": np.where(predicted, 0.8, 2e-4)}
     ax = Figure().add_subplot()
-    maps.detection_map(ax, maps.slice_images(_slice(res), res), 3)
+    maps.detection_map(ax, images, 3)
     [inset] = [a for a in ax.child_axes if a.get_label() == "magnified"]
     sizes = [len(c.get_offsets()) for c in inset.collections]
     k = maps.ZOOM_SAMPLES

@@ -416,12 +416,14 @@ def test_run_analysis_summary(small_run) -> None:
 def test_run_analysis_maps(small_run) -> None:
     out, summary = small_run
     assert sorted(summary["maps"]) == sorted(
-        f"analyzer_{k}.png" for k in ("jump", "detected", "domains", "scaling", "proof"))
+        [f"analyzer_{k}.png" for k in ("jump", "detected", "domains", "scaling", "proof")]
+        + ["index.html"])
     for name in summary["maps"]:
         path = out / name
         assert path.stat().st_size < 1_000_000
         with open(path, "rb") as fh:
-            assert fh.read(8) == b"\x89PNG\r\n\x1a\n"
+            magic = b"<!doctyp" if name == "index.html" else b"\x89PNG\r\n\x1a\n"
+            assert fh.read(8) == magic
 
 
 def test_run_analysis_is_deterministic(small_run, tmp_path) -> None:

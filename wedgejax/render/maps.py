@@ -533,20 +533,22 @@ def _wrap(text: str, width_in: float, size: float, bold: bool = False) -> str:
     return textwrap.fill(text, max(30, int(width_in / per_char)))
 
 
-def _layout(col_in: float, title: tuple[str, str], captions: Sequence[str], side: float = 4.5,
-            legend_lines: int = 4) -> tuple[Figure, list[Axes]]:
+def _layout(col_in: float | Sequence[float], title: tuple[str, str], captions: Sequence[str],
+            side: float = 4.5, legend_lines: int = 4) -> tuple[Figure, list[Axes]]:
     """A figure with a headline and one column per caption: square plot, legend, caption.
 
-    Heights in inches: headline, title and top labels (0.75), the plot (``side``), ticks and
-    x label (0.62), legend (0.2 a line), caption (0.155 a line). The headline is also the
-    figure's label (``fig.get_label()``), used by :func:`save_maps` and the index.
+    ``col_in``: the width of every column, or of each, in inches. Heights in inches: headline,
+    title and top labels (0.75), the plot (``side``), ticks and x label (0.62), legend (0.2 a
+    line), caption (0.155 a line). The headline is also the figure's label
+    (``fig.get_label()``), used by :func:`save_maps` and the index.
     """
-    ncols = len(captions)
-    width = col_in * ncols
+    cols = [float(c) for c in np.broadcast_to(col_in, (len(captions),))]
+    starts = np.concatenate([[0.0], np.cumsum(cols)])
+    width = float(starts[-1])
     head = _wrap(title[0], width - 0.4, 15, bold=True)
     sub = _wrap(title[1], width - 0.6, 10.5)
     nh, ns = head.count("\n") + 1, sub.count("\n") + 1
-    texts = [_wrap(c, col_in - 0.45, 8.5) for c in captions]
+    texts = [_wrap(c, w - 0.45, 8.5) for c, w in zip(captions, cols, strict=True)]
     caption_in = 0.155 * max(t.count("\n") + 1 for t in texts) + 0.2
     legend_in = 0.2 * legend_lines + 0.1
     head_in = 0.2 + 0.27 * nh + 0.2 * ns + 0.15
@@ -557,11 +559,11 @@ def _layout(col_in: float, title: tuple[str, str], captions: Sequence[str], side
     fig.text(0.5, 1 - (0.25 + 0.27 * nh) / height, sub, ha="center", va="top", fontsize=10.5,
              color="#333333")
     axes = []
-    for k, text in enumerate(texts):
-        left = k * col_in + 0.85
-        bottom = 0.62 + legend_in + caption_in
-        axes.append(fig.add_axes((left / width, bottom / height, side / width, side / height)))
-        fig.text((k * col_in + 0.25) / width, caption_in / height, text, ha="left", va="top",
+    bottom = 0.62 + legend_in + caption_in
+    for start, text in zip(starts, texts, strict=False):
+        axes.append(fig.add_axes(((start + 0.85) / width, bottom / height, side / width,
+                                  side / height)))
+        fig.text((start + 0.25) / width, caption_in / height, text, ha="left", va="top",
                  fontsize=8.5, color="#222222")
     return fig, axes
 
@@ -573,7 +575,7 @@ def _colorbar(ax: Axes, im: Any) -> None:
     w, _ = fig.get_size_inches()
     cax = fig.add_axes((box.x1 + 0.42 / w, box.y0 + 0.1 * box.height, 0.14 / w, 0.8 * box.height),
                        label="<colorbar>")
-    fig.colorbar(im, cax=cax, label="J, how far the path moves (log scale)")
+    fig.colorbar(im, cax=cax, label="J (log scale)")
 
 
 def _rule_facts(summary: Mapping[str, Any]) -> str:
@@ -710,8 +712,9 @@ def proof_figure(images: Mapping[str, np.ndarray], summary: Mapping[str, Any], n
     d2 = summary["deltas"][-1]
     captions = [_JUMP_CAPTION.format(delta=d2), _detection_caption(_counts(images), goal),
                 _rules_caption(images, goal) + " " + _rule_facts(summary)]
-    fig, (a0, a1, a2) = _layout(6.7, headline(summary), captions, legend_lines=5)
-    im = jump_map(a0, images, n_circles, d2, "1. How far the path moves when the start is nudged")
+    fig, (a0, a1, a2) = _layout((5.8, 5.1, 5.1), headline(summary), captions, side=3.9,
+                                legend_lines=5)
+    im = jump_map(a0, images, n_circles, d2, "1. How far the path moves if the start is nudged")
     _colorbar(a0, im)
     detection_map(a1, images, n_circles, "2. Where it jumps: measured (black), predicted (blue)")
     domain_map(a2, images, n_circles, "3. Which rule of the planner applies")

@@ -357,8 +357,8 @@ def test_headline_is_computed_from_the_summary(maps):
     line, sub = maps.headline(changed)
     assert line == ("15,000 of 15,002 detected discontinuities lie on the predicted set; "
                     "precision 0.9998, recall 0.9999")            # rounded down, never 1.0
-    assert "1,234,567" in sub and "2 jumps where none is predicted" in sub
-    assert "1 predicted jumps not found" in sub and "nowhere else" not in sub
+    assert "1,234,567" in sub and "jumps where none is predicted: 2;" in sub
+    assert "predicted jumps not found: 1." in sub and "nowhere else" not in sub
     fig = maps.proof_figure(maps.slice_images(_slice(), 8), changed, 3, GOAL)
     assert fig.get_label().startswith("15,000 of 15,002 detected")
     assert any(t.get_text().startswith("15,000 of 15,002") for t in fig.texts)
@@ -366,6 +366,11 @@ def test_headline_is_computed_from_the_summary(maps):
                                                                    "b": [0.5, 0.5]}})
     assert maps.scaling_figure(flat).get_label() == (
         "2 of 2 pairs keep jumping as the nudge shrinks: a, b. None shrinks with the nudge.")
+    still = dict(summary, scaling={"deltas": [1e-1, 1e-2], "jump": {"a": [1.0, 1.0],
+                                                                    "b": [0.0, 0.0]}})
+    assert maps.scaling_figure(still).get_label() == (       # a path that does not move
+        "1 of 2 pairs keeps jumping as the nudge shrinks: a. The other 1 shrink with the nudge "
+        "(slopes inf to inf; 1 means J proportional to δ): continuous.")
     assert maps.scaling_figure(summary).get_label().startswith(
         "1 of 2 pairs keeps jumping as the nudge shrinks: robot A exactly at the junction v")
 

@@ -370,8 +370,15 @@ _SCALING_WORDS = {
 
 
 def _slope(deltas: np.ndarray, jumps: np.ndarray) -> float:
-    """Log-log slope of J(δ) between the two smallest δ (1: continuous, 0: a jump)."""
-    return float(np.log(jumps[-2] / jumps[-1]) / np.log(deltas[-2] / deltas[-1]))
+    """Log-log slope of J(δ) between the two smallest δ (1: continuous, 0: a jump).
+
+    A path that does not move at the smallest δ (J = 0) has slope +inf (continuous); NaN where
+    J is NaN.
+    """
+    if jumps[-1] == 0:
+        return math.inf
+    with np.errstate(divide="ignore"):
+        return float(np.log(jumps[-2] / jumps[-1]) / np.log(deltas[-2] / deltas[-1]))
 
 
 def scaling_plot(ax: Axes, scaling: Mapping[str, Any]) -> list[tuple[str, float]]:
@@ -437,8 +444,8 @@ def headline(summary: Mapping[str, Any]) -> tuple[str, str]:
         sub = (f"{pairs}, the planned path jumps exactly where one robot sits at v "
                f"({pred:,} predicted, all found) and nowhere else.")
     else:
-        sub = (f"{pairs}: {_count(fp)} jumps where none is predicted, {_count(fn)} predicted "
-               "jumps not found.")
+        sub = (f"{pairs}: jumps where none is predicted: {_count(fp)}; predicted jumps not "
+               f"found: {_count(fn)}.")
     return line, sub
 
 

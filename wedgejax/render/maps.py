@@ -498,8 +498,8 @@ def _agreement(counts: Mapping[str, int]) -> str:
     if fp == fn == 0:
         return ("Every black mark lies inside the blue band and the band carries black all "
                 "along: detected = predicted.")
-    return (f"Vermillion marks are disagreements: {_count(fp)} jumps outside the band (crosses), "
-            f"{_count(fn)} band samples without a jump (rings).")
+    return (f"Vermillion marks are disagreements: jumps outside the band (crosses): "
+            f"{_count(fp)}; band samples without a jump (rings): {_count(fn)}.")
 
 
 def _detection_caption(counts: Mapping[str, int], goal: str) -> str:

@@ -21,11 +21,9 @@ from __future__ import annotations
 
 import dataclasses
 import functools
-import heapq
-
 import numpy as np
 
-__all__ = ["Network", "network", "Route", "routes", "ROUTES"]
+__all__ = ["Network", "network", "Route", "routes", "route_moves", "ROUTES"]
 
 ROUTES = ("zigzag", "shortest")
 """Route policies: ``"zigzag"`` follows the paper's zigzag circle (n = 3; for other n, where no
@@ -250,58 +248,160 @@ class Route:
         return self.moves.shape[-1]
 
 
-def _dijkstra(net: Network, source: int, ccw_only: bool) -> dict[int, tuple[float, tuple]]:
-    """Shortest routes from ``source``; ties broken by the lexicographically smallest move list."""
-    adjacency: dict[int, list[tuple[int, int, float]]] = {u: [] for u in range(net.num_nodes)}
-    for move in range(2 * net.num_edges):
-        e, backwards = divmod(move, 2)
-        if backwards and ccw_only:
-            continue
-        a, b = net.edge_nodes[e][::-1] if backwards else net.edge_nodes[e]
-        adjacency[int(a)].append((move, int(b), float(net.edge_length[e])))
-    best: dict[int, tuple[float, tuple]] = {}
-    heap: list[tuple[float, tuple, int]] = [(0.0, (), source)]
-    while heap:
-        dist, path, node = heapq.heappop(heap)
-        if node in best:
-            continue
-        best[node] = (dist, path)
-        for move, nxt, length in adjacency[node]:
-            if nxt not in best:
-                heapq.heappush(heap, (dist + length, (*path, move), nxt))
-    return best
+def _namespace(*arrays):
+    """jax.numpy when any argument is a JAX array or tracer, NumPy otherwise."""
+    import jax
+    import jax.numpy as jnp
+
+    return jnp if any(isinstance(x, jax.Array) for x in arrays) else np
+
+
+def _max_moves(n: int, policy: str) -> int:
+    """Width L of the route table: the most moves of any route of ``policy``."""
+    if policy == "zigzag" and n == 3:
+        return 11                       # all the way round the zigzag circle but one move
+    return {1: 1, 2: 3}.get(n, 4)        # a shortest route spans at most 2 = 4 semicircles
+
+
+def _next_hops(xp, here, goal, n: int, policy: str):
+    """One step of the route from node ``here`` to node ``goal``: ``(move, next node)``.
+
+    A shortest route (travelled length) takes, at each node, the smallest move id that stays
+    on a shortest route to ``goal``; on N this first move has a closed form by the kinds of the
+    two nodes. The move ids are those of :meth:`Network.move_table`; where several moves join
+    the same two nodes, the smallest allowed one is taken (``"zigzag"``: ccw moves only).
+    """
+    p = n * (n - 1)
+    back = 1 if policy == "shortest" else 2        # move id of a return to a j-point, mod 4
+    here_cc, goal_cc = here - 2 * n, goal - 2 * n
+    row, col = here_cc // max(n - 1, 1), here_cc % max(n - 1, 1)
+    x, y = row, col + (col >= row)                 # CC(x, y) at ``here``
+    g_row, g_col = goal_cc // max(n - 1, 1), goal_cc % max(n - 1, 1)
+    gx = xp.where(goal < n, goal, g_row)           # circle of A at ``goal`` (JA, CC)
+    gy = xp.where(goal < 2 * n, goal - n, g_col + (g_col >= g_row))   # of B (JB, CC)
+    k = xp.where(here < n, here, here - n)         # the circle of a j-point ``here``
+    other = xp.where(k == 0, 1, 0)                 # the smallest circle but k
+
+    def cc(i, j):                                  # CC(i, j) - 2n, for i != j
+        return i * (n - 1) + j - (j > i)
+
+    # From JA(k): B enters circle y (to reach CC(·, y) or JB(y)), or the smallest other circle
+    # (to reach another JA); where y = k, A leaves through D(k) instead.
+    j = xp.where(goal < n, other, gy)
+    from_ja = xp.where(j == k, 8 * p + 4 * k + back, 4 * cc(k, j))
+    to_ja = xp.where(j == k, n + k, 2 * n + cc(k, j))
+    # From JB(k), symmetrically for A.
+    i = xp.where((goal >= n) & (goal < 2 * n), other, gx)
+    from_jb = xp.where(i == k, 8 * p + 4 * k, 4 * p + 4 * cc(i, k))
+    to_jb = xp.where(i == k, k, 2 * n + cc(i, k))
+    # From CC(x, y): B returns to v (to JB(y)) for JB(y), for a JA(i) with i != x and for a
+    # CC(·, y); A returns (to JA(x)) otherwise.
+    to_b = (goal == n + y) | ((goal < n) & (gx != x)) | ((goal >= 2 * n) & (gy == y))
+    from_cc = xp.where(to_b, 4 * p, 0) + 4 * cc(x, y) + back
+    to_cc = xp.where(to_b, n + y, x)
+    move = xp.where(here < n, from_ja, xp.where(here < 2 * n, from_jb, from_cc))
+    step = xp.where(here < n, to_ja, xp.where(here < 2 * n, to_jb, to_cc))
+    stay = here == goal
+    return xp.where(stay, 8 * p + 4 * n + goal, move), xp.where(stay, goal, step)
+
+
+def _zigzag_moves(xp, node_i, node_f, net: Network):
+    """Routes along the zigzag circle: ``(*batch, M - 1)`` moves, padded with stays."""
+    cycle = net.zigzag_cycle()
+    m = net.num_nodes
+    hops = np.array([net.edge_between(cycle[k], cycle[(k + 1) % m], ccw_only=True)
+                     for k in range(m)], np.int32)
+    where = np.argsort(np.array(cycle)).astype(np.int32)        # position of each node
+    pos_i, pos_f = xp.asarray(where)[node_i], xp.asarray(where)[node_f]
+    steps = (pos_f - pos_i) % m
+    k = xp.arange(m - 1, dtype=np.int32)
+    hop = xp.asarray(hops)[(pos_i[..., None] + k) % m]
+    return xp.where(k < steps[..., None], hop, 2 * net.num_edges + node_f[..., None])
+
+
+def route_moves(node_i, node_f, n_circles: int, policy: str = "zigzag"):
+    """The moves of the routes of ``policy`` from nodes ``node_i`` to nodes ``node_f``.
+
+    ``"shortest"`` (and ``"zigzag"`` for n ≠ 3, with ccw moves only) takes the route of least
+    travelled length; of several such routes the one whose move ids, read in order, form the
+    smallest sequence. ``"zigzag"`` for n = 3 follows the zigzag circle from node_i to node_f.
+    Computed elementwise in closed form (no table), with NumPy for NumPy input and inside
+    ``jit`` for JAX input.
+
+    Args:
+        node_i, node_f: integer node indices of :func:`network` ``(n_circles)``; their batch
+            shapes broadcast together.
+        n_circles: number of circles (static).
+        policy: one of :data:`ROUTES`.
+
+    Returns:
+        int32 ``(*batch, L)`` move ids (:meth:`Network.move_table`), the route followed by
+        "stay at node_f" moves; ``L`` is :attr:`Route.max_moves`. A node outside
+        ``[0, num_nodes)`` gives moves −1 (traced input) or raises (concrete input).
+
+    Raises:
+        ValueError: unknown policy, bad ``n_circles``, or a concrete node index out of range.
+        TypeError: node indices that are not integers.
+    """
+    net = network(n_circles)
+    if policy not in ROUTES:
+        raise ValueError(f"route must be one of {ROUTES}, got {policy!r}")
+    xp = _namespace(node_i, node_f)
+    node_i, node_f = xp.asarray(node_i), xp.asarray(node_f)
+    for name, x in (("node_i", node_i), ("node_f", node_f)):
+        if not np.issubdtype(x.dtype, np.integer):
+            raise TypeError(f"{name} must hold integer node indices, got dtype {x.dtype}")
+        if xp is np and x.size and not ((x >= 0) & (x < net.num_nodes)).all():
+            bad = np.argwhere((x < 0) | (x >= net.num_nodes))[0]
+            raise ValueError(f"{name}{list(bad)} = {x[tuple(bad)]} is not a node index in "
+                             f"[0, {net.num_nodes})")
+    shape = xp.broadcast_shapes(node_i.shape, node_f.shape)
+    here = xp.broadcast_to(node_i, shape).astype(np.int32)
+    goal = xp.broadcast_to(node_f, shape).astype(np.int32)
+    if policy == "zigzag" and net.zigzag_cycle() is not None:
+        moves = _zigzag_moves(xp, here, goal, net)
+    else:
+        steps = []
+        for _ in range(_max_moves(net.n, policy)):
+            move, here = _next_hops(xp, here, goal, net.n, policy)
+            steps.append(move)
+        moves = xp.stack(steps, -1)
+    ok = (node_i >= 0) & (node_i < net.num_nodes) & (node_f >= 0) & (node_f < net.num_nodes)
+    return xp.where(xp.broadcast_to(ok, shape)[..., None], moves, -1).astype(np.int32)
 
 
 @functools.cache
 def routes(n_circles: int, policy: str = "zigzag") -> Route:
-    """The route table of ``policy`` for the wedge of ``n_circles`` circles (cached)."""
+    """The route table of ``policy`` between every two nodes (cached).
+
+    The table holds :func:`route_moves` for all ``M²`` pairs of nodes, so its size grows as
+    n⁴; the planner does not build it, it evaluates :func:`route_moves` per pair.
+
+    Args:
+        n_circles: number of circles of the wedge, ≥ 1.
+        policy: one of :data:`ROUTES`.
+
+    Returns:
+        The :class:`Route` with ``moves`` int32 ``(M, M, L)``, ``num_moves`` int32 ``(M, M)``
+        and ``length`` float ``(M, M)``.
+
+    Raises:
+        ValueError: unknown policy or bad ``n_circles``.
+    """
     if policy not in ROUTES:
         raise ValueError(f"route must be one of {ROUTES}, got {policy!r}")
     net = network(n_circles)
     m = net.num_nodes
-    table: list[list[tuple]] = [[() for _ in range(m)] for _ in range(m)]
-    cycle = net.zigzag_cycle() if policy == "zigzag" else None
-    if cycle is not None:
-        hops = [net.edge_between(cycle[k], cycle[(k + 1) % m], ccw_only=True) for k in range(m)]
-        for a in range(m):
-            for b in range(m):
-                steps = (b - a) % m
-                table[cycle[a]][cycle[b]] = tuple(hops[(a + k) % m] for k in range(steps))
-    else:
-        for a in range(m):
-            for b, (_, path) in _dijkstra(net, a, ccw_only=policy == "zigzag").items():
-                table[a][b] = path
-    width = max(1, max(len(p) for row in table for p in row))
-    moves = np.empty((m, m, width), np.int32)
-    counts = np.zeros((m, m), np.int32)
-    lengths = np.zeros((m, m))
+    moves = np.empty((m, m, _max_moves(net.n, policy)), np.int32)
+    counts, lengths = np.empty((m, m), np.int32), np.empty((m, m))
     move_len = np.concatenate([np.repeat(net.edge_length, 2), np.zeros(m)])
-    for a in range(m):
-        for b in range(m):
-            path = table[a][b]
-            moves[a, b] = list(path) + [2 * net.num_edges + b] * (width - len(path))
-            counts[a, b] = len(path)
-            lengths[a, b] = move_len[moves[a, b]].sum()
+    rows = max(1, (1 << 20) // m)                  # bounded temporaries for large n
+    for lo in range(0, m, rows):
+        block = route_moves(np.arange(lo, min(lo + rows, m), dtype=np.int32)[:, None],
+                            np.arange(m, dtype=np.int32), n_circles, policy)
+        moves[lo:lo + rows] = block
+        counts[lo:lo + rows] = (block < 2 * net.num_edges).sum(-1)
+        lengths[lo:lo + rows] = move_len[block].sum(-1)
     return Route(policy, moves, counts, lengths)
 
 

@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import dataclasses
 import functools
+
 import numpy as np
 
 __all__ = ["Network", "network", "Route", "routes", "route_moves", "ROUTES"]
@@ -280,7 +281,7 @@ def _next_hops(xp, here, goal, n: int, policy: str):
     gx = xp.where(goal < n, goal, g_row)           # circle of A at ``goal`` (JA, CC)
     gy = xp.where(goal < 2 * n, goal - n, g_col + (g_col >= g_row))   # of B (JB, CC)
     k = xp.where(here < n, here, here - n)         # the circle of a j-point ``here``
-    other = xp.where(k == 0, 1, 0)                 # the smallest circle but k
+    other = (k == 0).astype(np.int32)              # the smallest circle but k
 
     def cc(i, j):                                  # CC(i, j) - 2n, for i != j
         return i * (n - 1) + j - (j > i)
@@ -297,7 +298,7 @@ def _next_hops(xp, here, goal, n: int, policy: str):
     # From CC(x, y): B returns to v (to JB(y)) for JB(y), for a JA(i) with i != x and for a
     # CC(·, y); A returns (to JA(x)) otherwise.
     to_b = (goal == n + y) | ((goal < n) & (gx != x)) | ((goal >= 2 * n) & (gy == y))
-    from_cc = xp.where(to_b, 4 * p, 0) + 4 * cc(x, y) + back
+    from_cc = to_b.astype(np.int32) * (4 * p) + 4 * cc(x, y) + back
     to_cc = xp.where(to_b, n + y, x)
     move = xp.where(here < n, from_ja, xp.where(here < 2 * n, from_jb, from_cc))
     step = xp.where(here < n, to_ja, xp.where(here < 2 * n, to_jb, to_cc))
@@ -370,6 +371,24 @@ def route_moves(node_i, node_f, n_circles: int, policy: str = "zigzag"):
     return xp.where(xp.broadcast_to(ok, shape)[..., None], moves, -1).astype(np.int32)
 
 
+def _table_rows(sources, n: int, policy: str):
+    """Rows of the route table: moves, number of moves and twice the length of each route."""
+    net = network(n)
+    xp = _namespace(sources)
+    moves = route_moves(sources[:, None], xp.arange(net.num_nodes, dtype=np.int32), n, policy)
+    twice = np.concatenate([np.repeat(2 * net.edge_length, 2), np.zeros(net.num_nodes)])
+    counts = (moves < 2 * net.num_edges).sum(-1, dtype=np.int32)
+    return moves, counts, xp.asarray(twice.astype(np.int32))[moves].sum(-1, dtype=np.int32)
+
+
+@functools.cache
+def _compiled_rows(n: int, policy: str):
+    """:func:`_table_rows`, compiled (for large tables)."""
+    import jax
+
+    return jax.jit(functools.partial(_table_rows, n=n, policy=policy))
+
+
 @functools.cache
 def routes(n_circles: int, policy: str = "zigzag") -> Route:
     """The route table of ``policy`` between every two nodes (cached).
@@ -394,14 +413,14 @@ def routes(n_circles: int, policy: str = "zigzag") -> Route:
     m = net.num_nodes
     moves = np.empty((m, m, _max_moves(net.n, policy)), np.int32)
     counts, lengths = np.empty((m, m), np.int32), np.empty((m, m))
-    move_len = np.concatenate([np.repeat(net.edge_length, 2), np.zeros(m)])
-    rows = max(1, (1 << 20) // m)                  # bounded temporaries for large n
+    big = m * m > 1 << 20                           # large tables: a compiled row kernel
+    rows = max(1, (1 << (20 if big else 14)) // m)
     for lo in range(0, m, rows):
-        block = route_moves(np.arange(lo, min(lo + rows, m), dtype=np.int32)[:, None],
-                            np.arange(m, dtype=np.int32), n_circles, policy)
-        moves[lo:lo + rows] = block
-        counts[lo:lo + rows] = (block < 2 * net.num_edges).sum(-1)
-        lengths[lo:lo + rows] = move_len[block].sum(-1)
+        sources = np.arange(lo, lo + rows, dtype=np.int32) % m      # the last block wraps
+        block = _compiled_rows(net.n, policy)(sources) if big else \
+            _table_rows(sources, net.n, policy)
+        moves[lo:lo + rows], counts[lo:lo + rows], twice = (np.asarray(x)[:m - lo] for x in block)
+        lengths[lo:lo + rows] = twice * 0.5           # lengths are multiples of ½: exact
     return Route(policy, moves, counts, lengths)
 
 

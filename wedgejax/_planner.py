@@ -35,7 +35,7 @@ import jax.numpy as jnp
 import numpy as np
 
 from ._jit import is_concrete, jit
-from ._network import CROSS, DIAGONAL, NODE, ROUTES, classify, network, routes
+from ._network import CROSS, DIAGONAL, NODE, ROUTES, classify, network, route_moves
 from ._retract import retract, same_circle
 from ._space import Config, Status, safe_divide, status, validate
 from ._types import Array, Bool, Float, Int
@@ -189,30 +189,28 @@ def _normalize(start, end):
 
 
 @functools.cache
-def _route_codes(n_circles: int, route: str) -> tuple[np.ndarray, int]:
-    """The main step of every route, one int32 per move: row ``M·i + f`` for nodes i → f.
+def _move_codes(n_circles: int) -> tuple[np.ndarray, int]:
+    """Every move of the network packed into one int32, indexed by move id.
 
     A move's angles are 0, ½ or 1 (nodes and semicircle ends), stored as 2θ in two bits each
     (start_A, start_B, end_A, end_B), followed by the circles of A and B in ``width`` bits each.
-    One narrow row gather per pair then gives the whole main step.
+    A gather of the route's move ids (:func:`route_moves`) then gives the whole main step.
     """
-    table = routes(n_circles, route)
     moves = network(n_circles).move_table()
     width = max(1, (n_circles - 1).bit_length())
     if 8 + 2 * width > 31:
-        raise ValueError(f"n_circles = {n_circles} is too large for the packed route table")
+        raise ValueError(f"n_circles = {n_circles} is too large for the packed move codes")
     twice = np.concatenate([moves["start"], moves["end"]], -1) * 2
     if not np.array_equal(twice, np.round(twice)) or twice.min() < 0 or twice.max() > 2:
         raise AssertionError("move angles must be 0, 1/2 or 1")
     fields = [*twice.astype(np.int64).T, *moves["circle"].astype(np.int64).T]
     shifts = [0, 2, 4, 6, 8, 8 + width]
     code = sum(f << s for f, s in zip(fields, shifts, strict=True))
-    m = table.moves.shape[0]
-    return code[table.moves].reshape(m * m, table.max_moves).astype(np.int32), width
+    return code.astype(np.int32), width
 
 
 def _decode_move(code: Int[Array, "*batch"], width: int, dtype) -> Segment:
-    """(circle, start, end) of a move packed by :func:`_route_codes`."""
+    """(circle, start, end) of a move packed by :func:`_move_codes`."""
     def field(shift, bits):
         return (code >> shift) & ((1 << bits) - 1)
 
@@ -256,9 +254,9 @@ def _segments(start: Config, goal: Config, n_circles: int, route: str):
             main.append(seg(start.circle, jnp.stack([a0, b0], -1), jnp.stack([a1, b1], -1)))
         nodes = jnp.full((*start.shape, 2), -1, jnp.int32)
     else:
-        codes, width = _route_codes(n_circles, route)
-        moves = jnp.asarray(codes)[node_i * network(n_circles).num_nodes + node_f]  # (*b, L)
-        main = [_decode_move(moves[..., k], width, dtype) for k in range(codes.shape[-1])]
+        codes, width = _move_codes(n_circles)
+        moves = jnp.asarray(codes)[route_moves(node_i, node_f, n_circles, route)]  # (*b, L)
+        main = [_decode_move(moves[..., k], width, dtype) for k in range(moves.shape[-1])]
         nodes = jnp.stack([node_i, node_f], -1)
     states = jnp.stack([state_i, state_f], -1)
     return [*head, *main, *tail], states, nodes, code

@@ -1,13 +1,16 @@
-"""The network N, its nodes, circles, routes and the classification of r(P) (SPEC s.3-4)."""
+"""The network N, its nodes, circles, routes and the classification of r(P)."""
 
 from __future__ import annotations
 
+import heapq
+
+import jax
 import jax.numpy as jnp
 import numpy as np
 import pytest
 
 import wedgejax as wj
-from wedgejax._network import classify
+from wedgejax._network import classify, route_moves
 
 
 def test_network_counts_for_three_circles():
@@ -145,3 +148,179 @@ def test_classify_states_and_nodes():
         assert int(s) == codes[state], text
         assert net.node_names[int(k)] == node, text
         np.testing.assert_allclose(jnp.mod(end, 1.0), net.node_angle[int(k)], err_msg=text)
+
+
+# -- the closed-form routes against a search per source node ------------------------------------
+
+def _reference_search(net, source, ccw_only):
+    """Dijkstra from ``source``; ties broken by the lexicographically smallest move list."""
+    adjacency = {u: [] for u in range(net.num_nodes)}
+    for move in range(2 * net.num_edges):
+        e, backwards = divmod(move, 2)
+        if backwards and ccw_only:
+            continue
+        a, b = net.edge_nodes[e][::-1] if backwards else net.edge_nodes[e]
+        adjacency[int(a)].append((move, int(b), float(net.edge_length[e])))
+    best, heap = {}, [(0.0, (), source)]
+    while heap:
+        dist, path, node = heapq.heappop(heap)
+        if node in best:
+            continue
+        best[node] = (dist, path)
+        for move, nxt, length in adjacency[node]:
+            if nxt not in best:
+                heapq.heappush(heap, (dist + length, (*path, move), nxt))
+    return best
+
+
+def _reference_routes(n, policy):
+    """The route table as first defined: the zigzag cycle, or one search per source node."""
+    net = wj.network(n)
+    m = net.num_nodes
+    table = [[() for _ in range(m)] for _ in range(m)]
+    cycle = net.zigzag_cycle() if policy == "zigzag" else None
+    if cycle is not None:
+        hops = [net.edge_between(cycle[k], cycle[(k + 1) % m], ccw_only=True) for k in range(m)]
+        for a in range(m):
+            for b in range(m):
+                table[cycle[a]][cycle[b]] = tuple(hops[(a + k) % m] for k in range((b - a) % m))
+    else:
+        for a in range(m):
+            for b, (_, path) in _reference_search(net, a, policy == "zigzag").items():
+                table[a][b] = path
+    width = max(1, max(len(p) for row in table for p in row))
+    moves = np.empty((m, m, width), np.int32)
+    counts, lengths = np.zeros((m, m), np.int32), np.zeros((m, m))
+    move_len = np.concatenate([np.repeat(net.edge_length, 2), np.zeros(m)])
+    for a in range(m):
+        for b in range(m):
+            path = table[a][b]
+            moves[a, b] = list(path) + [2 * net.num_edges + b] * (width - len(path))
+            counts[a, b] = len(path)
+            lengths[a, b] = move_len[moves[a, b]].sum()
+    return moves, counts, lengths
+
+
+def _assert_same_table(n, policy):
+    route = wj.routes(n, policy)
+    for got, want in zip((route.moves, route.num_moves, route.length),
+                         _reference_routes(n, policy), strict=True):
+        assert got.dtype == want.dtype and got.shape == want.shape
+        np.testing.assert_array_equal(got, want)
+
+
+@pytest.mark.parametrize("n", [1, 2, 3, 4, 5, 6])
+@pytest.mark.parametrize("policy", wj.ROUTES)
+def test_route_table_equals_search(n, policy):
+    _assert_same_table(n, policy)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("n", [7, 8, 9, 10, 11])
+@pytest.mark.parametrize("policy", wj.ROUTES)
+def test_route_table_equals_search_slow(n, policy):
+    _assert_same_table(n, policy)
+
+
+def _assert_rows_match_search(n, policy, sources, table=None):
+    net = wj.network(n)
+    targets = np.arange(net.num_nodes, dtype=np.int32)
+    for source in sources:
+        got = route_moves(np.int32(source), targets, n, policy)
+        if table is not None:
+            np.testing.assert_array_equal(table.moves[source], got)
+        best = _reference_search(net, int(source), policy == "zigzag")
+        for target, (_, path) in best.items():
+            k = len(path)
+            assert tuple(got[target, :k]) == path, (source, target)
+            np.testing.assert_array_equal(got[target, k:], 2 * net.num_edges + target)
+
+
+@pytest.mark.parametrize("policy", wj.ROUTES)
+def test_route_moves_for_larger_n_match_search_from_some_nodes(policy):
+    n = 9
+    m = wj.network(n).num_nodes
+    # A j-point of each kind, the first and the last cross centre and one in the middle.
+    _assert_rows_match_search(n, policy, [0, n - 1, n, 2 * n - 1, 2 * n, m // 2 + 3, m - 1])
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("n", [20, 40])
+@pytest.mark.parametrize("policy", wj.ROUTES)
+def test_route_moves_for_large_n_match_search_slow(n, policy):
+    rng = np.random.default_rng(n)
+    m = wj.network(n).num_nodes
+    # n = 40 builds its table with the compiled row kernel.
+    _assert_rows_match_search(n, policy, [0, n, 2 * n, m - 1, *rng.integers(0, m, 4)],
+                              wj.routes(n, policy))
+
+
+@pytest.mark.parametrize("n", [2, 3, 5, 33])
+@pytest.mark.parametrize("policy", wj.ROUTES)
+def test_route_moves_traced_equal_numpy(n, policy):
+    m = wj.network(n).num_nodes
+    rng = np.random.default_rng(n)
+    a, f = (rng.integers(0, m, 500).astype(np.int32) for _ in range(2))
+    want = route_moves(a, f, n, policy)
+    got = jax.jit(route_moves, static_argnums=(2, 3))(a, f, n, policy)
+    assert got.dtype == jnp.int32 and want.dtype == np.int32 and got.shape == want.shape
+    np.testing.assert_array_equal(np.asarray(got), want)
+
+
+def test_route_moves_chain_and_are_shortest_for_many_circles():
+    n = 100
+    net, moves = wj.network(n), wj.network(100).move_table()
+    rng = np.random.default_rng(0)
+    a, f = (rng.integers(0, net.num_nodes, 2000).astype(np.int32) for _ in range(2))
+    a[:3], f[:3] = [0, n, 2 * n], [n + 1, 1, net.num_nodes - 1]
+    seq = route_moves(a, f, n, "shortest")
+    here = a.copy()
+    for k in range(seq.shape[-1]):
+        np.testing.assert_array_equal(moves["nodes"][seq[:, k], 0], here)
+        here = moves["nodes"][seq[:, k], 1]
+    np.testing.assert_array_equal(here, f)
+    # Travelled length 0 (same node), ½ (neighbours) … at most 2 (two cross centres apart).
+    length = np.abs(moves["end"] - moves["start"]).sum(-1)[seq].sum(-1)
+    assert length.max() <= 2.0
+    best = _reference_search(net, 0, False)
+    zero = np.flatnonzero(a == 0)
+    np.testing.assert_array_equal(length[zero], [best[int(t)][0] for t in f[zero]])
+
+
+def test_route_moves_refuse_bad_nodes():
+    with pytest.raises(ValueError, match=r"node_f\[1\] = 12 is not a node index"):
+        route_moves(np.array([0, 1]), np.array([3, 12]), 3)
+    with pytest.raises(ValueError, match=r"node_i\[0\] = -1"):
+        route_moves(np.array([-1]), np.array([3]), 3, "shortest")
+    with pytest.raises(TypeError, match="integer"):
+        route_moves(np.array([0.0]), np.array([3]), 3)
+    with pytest.raises(ValueError, match="route"):
+        route_moves(np.array([0]), np.array([3]), 3, "fastest")
+    traced = jax.jit(route_moves, static_argnums=(2, 3))
+    out = np.asarray(traced(jnp.array([0, 12, 3]), jnp.array([3, 0, -1]), 3, "shortest"))
+    np.testing.assert_array_equal(out[1:], -1)
+    assert (out[0] >= 0).all()
+
+
+@pytest.mark.parametrize("n,policy", [(3, "zigzag"), (4, "shortest"), (4, "zigzag")])
+def test_planner_main_step_follows_the_route_table(n, policy):
+    net = wj.network(n)
+    moves = net.move_table()
+    want, _, _ = _reference_routes(n, policy)
+    rng = np.random.default_rng(1)
+    size = 400
+    circle = np.stack([rng.integers(0, n, (size, 2)) for _ in range(2)])
+    angle = rng.random((2, size, 2))
+    same = circle[:, :, 0] == circle[:, :, 1]
+    angle[:, :, 1] = np.where(same, (angle[:, :, 0] + 0.3) % 1.0, angle[:, :, 1])
+    node = rng.random(size) < 0.5                   # half the starts on a node JA, JB or CC
+    angle[0, node] = np.array([[0.5, 0.0], [0.0, 0.5], [0.5, 0.5]])[rng.integers(0, 3, size)][node]
+    circle[0, node, 1] = (circle[0, node, 0] + rng.integers(1, n, size)[node]) % n
+    p = wj.plan(wj.Config.of(circle[0], angle[0]), wj.Config.of(circle[1], angle[1]),
+                n_circles=n, route=policy)
+    assert bool(p.valid.all())
+    ids = want[np.asarray(p.nodes[:, 0]), np.asarray(p.nodes[:, 1])]        # (size, L)
+    main = slice(2, 2 + want.shape[-1])
+    np.testing.assert_array_equal(np.asarray(p.circle[:, main]), moves["circle"][ids])
+    np.testing.assert_array_equal(np.asarray(p.start[:, main]), moves["start"][ids])
+    np.testing.assert_array_equal(np.asarray(p.end[:, main]), moves["end"][ids])

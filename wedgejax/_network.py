@@ -353,8 +353,9 @@ def route_moves(node_i, node_f, n_circles: int, policy: str = "zigzag"):
         if not np.issubdtype(x.dtype, np.integer):
             raise TypeError(f"{name} must hold integer node indices, got dtype {x.dtype}")
         if xp is np and x.size and not ((x >= 0) & (x < net.num_nodes)).all():
-            bad = np.argwhere((x < 0) | (x >= net.num_nodes))[0]
-            raise ValueError(f"{name}{list(bad)} = {x[tuple(bad)]} is not a node index in "
+            bad = tuple(np.argwhere((x < 0) | (x >= net.num_nodes))[0].tolist())
+            where = f"[{', '.join(map(str, bad))}]" if bad else ""
+            raise ValueError(f"{name}{where} = {x[bad]} is not a node index in "
                              f"[0, {net.num_nodes})")
     shape = xp.broadcast_shapes(node_i.shape, node_f.shape)
     here = xp.broadcast_to(node_i, shape).astype(np.int32)

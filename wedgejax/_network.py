@@ -1,4 +1,4 @@
-"""The network N ⊂ X, its nodes, circles and semicircle edges, and node-to-node routes (SPEC s.3).
+"""The network N ⊂ X, its nodes, circles and semicircle edges, and node-to-node routes.
 
 N = {different circles, at least one robot at a pole} ∪ {same circle, antipodal}. Everything is
 built from ``n`` as data (NumPy, at trace time), so the planner works for a wedge of any number
@@ -14,7 +14,8 @@ of circles:
 Every edge is stored in its counterclockwise orientation (the moving robots' θ increase); a
 *move* is an edge traversed forwards (ccw) or backwards. Routes are fixed node-to-node move lists,
 so the path between two nodes depends on the pair of nodes alone — what continuity on each
-domain U', V', W' needs (paper s.6).
+domain U', V', W' of the paper's planner needs. They are computed in closed form per pair of
+nodes (:func:`route_moves`), so the planner needs no table whose size grows with n.
 """
 
 from __future__ import annotations
@@ -67,6 +68,7 @@ class Network:
 
     @property
     def num_nodes(self) -> int:
+        """Number of nodes M = 2n + n(n − 1)."""
         return len(self.node_names)
 
     @property
@@ -87,7 +89,11 @@ class Network:
         return graph_betti_number(self.num_nodes, self.num_edges, self.num_components())
 
     def num_components(self) -> int:
-        """Connected components of N (1 for every n ≥ 1), by union-find over the edges."""
+        """Connected components of N (1 for every n ≥ 1), by union-find over the edges.
+
+        Returns:
+            The number of components.
+        """
         parent = list(range(self.num_nodes))
 
         def find(x: int) -> int:
@@ -101,17 +107,34 @@ class Network:
         return len({find(x) for x in range(self.num_nodes)})
 
     def node_index(self, name: str) -> int:
-        """Index of a node by its name, e.g. ``"CC(1,2)"`` (circles from 1)."""
+        """Index of a node by its name.
+
+        Args:
+            name: e.g. ``"CC(1,2)"`` (circles numbered from 1; spaces are ignored).
+
+        Returns:
+            The node's index in ``node_names``.
+
+        Raises:
+            ValueError: no node has that name.
+        """
         return self.node_names.index(name.replace(" ", ""))
 
     # -- indices ---------------------------------------------------------------------------
     def ja(self, i: int) -> int:
+        """Index of JA(i) (circles from 0): ``i``."""
         return i
 
     def jb(self, j: int) -> int:
+        """Index of JB(j) (circles from 0): ``n + j``."""
         return self.n + j
 
     def cc(self, i: int, j: int) -> int:
+        """Index of CC(i, j) (circles from 0): ``2n + i(n − 1) + j``, less 1 where j > i.
+
+        Raises:
+            ValueError: ``i == j``.
+        """
         if i == j:
             raise ValueError("CC(i, j) needs i != j")
         return 2 * self.n + i * (self.n - 1) + (j if j < i else j - 1)
@@ -119,10 +142,17 @@ class Network:
     # -- moves: edge e forwards is move 2e, backwards 2e + 1; move 2E + m stays at node m -----
     @property
     def num_moves(self) -> int:
+        """Number of move ids: 2E edge traversals and M stays."""
         return 2 * self.num_edges + self.num_nodes
 
     def move_table(self) -> dict[str, np.ndarray]:
-        """Per move: circles ``(·, 2)``, start and end angles ``(·, 2)``, from and to nodes."""
+        """The moves as arrays indexed by move id.
+
+        Returns:
+            A dict of ``"circle"`` int32 ``(num_moves, 2)``, ``"start"`` and ``"end"`` float
+            ``(num_moves, 2)`` angles of A and B, and ``"nodes"`` int32 ``(num_moves, 2)``
+            (from node, to node).
+        """
         fwd_back = np.stack([self.edge_start, self.edge_end], 1)          # (E, 2 ends, 2)
         start = np.stack([fwd_back[:, 0], fwd_back[:, 1]], 1).reshape(-1, 2)
         end = np.stack([fwd_back[:, 1], fwd_back[:, 0]], 1).reshape(-1, 2)
@@ -139,9 +169,13 @@ class Network:
     def zigzag_cycle(self) -> tuple[int, ...] | None:
         """The paper's zigzag circle as a node sequence starting at JA(1), or None.
 
-        The rule (SPEC s.4): at JA(i) B enters circle next(i); at JB(j) A enters circle next(j);
-        at CC(i, j) the robot whose circle follows the other's returns to v through the second
+        The rule: at JA(i) B enters circle next(i); at JB(j) A enters circle next(j); at
+        CC(i, j) the robot whose circle follows the other's returns to v through the second
         half. It closes into one cycle through every node only for n = 3.
+
+        Returns:
+            The M node indices in the order of the cycle, or None where the rule does not
+            close into one cycle through every node.
         """
         n = self.n
         if n < 2:
@@ -165,7 +199,15 @@ class Network:
         return tuple(cycle) if len(cycle) == self.num_nodes else None
 
     def edge_between(self, u: int, w: int, ccw_only: bool = False) -> int | None:
-        """The move from node u to node w along one semicircle: ccw first, then lowest id."""
+        """The move from node u to node w along one semicircle: ccw first, then lowest id.
+
+        Args:
+            u, w: node indices.
+            ccw_only: allow forward (counterclockwise) moves only.
+
+        Returns:
+            The move id, or None where no semicircle joins u to w.
+        """
         for move in range(2 * self.num_edges):
             e, backwards = divmod(move, 2)
             if backwards and ccw_only:
@@ -178,7 +220,17 @@ class Network:
 
 @functools.cache
 def network(n_circles: int) -> Network:
-    """Build N for the wedge of ``n_circles`` ≥ 1 circles (cached)."""
+    """Build N for the wedge of ``n_circles`` circles (cached).
+
+    Args:
+        n_circles: number of circles, an integer ≥ 1.
+
+    Returns:
+        The :class:`Network`.
+
+    Raises:
+        ValueError: ``n_circles`` is not an integer ≥ 1.
+    """
     n = int(n_circles)
     if n != n_circles or n < 1:
         raise ValueError(f"n_circles must be an integer >= 1, got {n_circles!r}")
@@ -246,6 +298,7 @@ class Route:
 
     @property
     def max_moves(self) -> int:
+        """Width L of the table: the most moves of any route (at least 1)."""
         return self.moves.shape[-1]
 
 
@@ -432,7 +485,7 @@ NODE, CROSS, DIAGONAL = 0, 1, 2
 
 
 def classify(r, same, n_circles: int):
-    """Classify r = r(P) ∈ N and give the paper's first step r(P) → CN(P) (SPEC s.4, step 2).
+    """Classify r = r(P) ∈ N and give the paper's first step r(P) → CN(P).
 
     Args:
         r: the retracted :class:`~wedgejax.Config` (exactly on N).

@@ -314,16 +314,25 @@ def _max_moves(n: int, policy: str) -> int:
     """Width L of the route table: the most moves of any route of ``policy``."""
     if policy == "zigzag" and n == 3:
         return 11                       # all the way round the zigzag circle but one move
-    return {1: 1, 2: 3}.get(n, 4)        # a shortest route spans at most 2 = 4 semicircles
+    return {1: 1, 2: 3}.get(n, 4)        # length ≤ 2: at most four semicircles of length ½
 
 
 def _next_hops(xp, here, goal, n: int, policy: str):
     """One step of the route from node ``here`` to node ``goal``: ``(move, next node)``.
 
-    A shortest route (travelled length) takes, at each node, the smallest move id that stays
-    on a shortest route to ``goal``; on N this first move has a closed form by the kinds of the
-    two nodes. The move ids are those of :meth:`Network.move_table`; where several moves join
-    the same two nodes, the smallest allowed one is taken (``"zigzag"``: ccw moves only).
+    The route of least travelled length whose move ids form the smallest sequence takes, at
+    each node, the smallest move id that stays on a shortest route to ``goal``. Distances on N
+    (in halves): a semicircle of a border circle is 1, one of D(k) is 2; JA(k) is 2 from every
+    JB, 4 from every other JA and 3 from every CC(i, ·) with i ≠ k (through JB of its B
+    circle), and symmetrically for JB; CC(i, j) is 3 from JA(k ≠ i) and JB(k ≠ j), 2 from
+    CC(i, ·) and CC(·, j) and 4 from the other cross centres. So the first move depends only on
+    the kinds of the two nodes and on which of their circles agree. Move ids are those of
+    :meth:`Network.move_table`: from JA(k) the border moves come first, by ascending circle of
+    B, then D(k) (JB(k) alike, by the circle of A); from CC(i, j) the move to JA(i) comes
+    before the one to JB(j). Where two semicircles join the same two nodes the smaller allowed
+    id is taken: for CC → JA, CC → JB and JA(k) → JB(k) the backward move along the first
+    semicircle (1 mod 4), or with counterclockwise moves only (``"zigzag"``) the forward move
+    along the second (2 mod 4).
     """
     p = n * (n - 1)
     back = 1 if policy == "shortest" else 2        # move id of a return to a j-point, mod 4

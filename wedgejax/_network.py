@@ -1,4 +1,4 @@
-"""The network N ⊂ X, its nodes, circles and semicircle edges, and node-to-node routes (SPEC s.3).
+"""The network N ⊂ X, its nodes, circles and semicircle edges, and node-to-node routes.
 
 N = {different circles, at least one robot at a pole} ∪ {same circle, antipodal}. Everything is
 built from ``n`` as data (NumPy, at trace time), so the planner works for a wedge of any number
@@ -14,18 +14,18 @@ of circles:
 Every edge is stored in its counterclockwise orientation (the moving robots' θ increase); a
 *move* is an edge traversed forwards (ccw) or backwards. Routes are fixed node-to-node move lists,
 so the path between two nodes depends on the pair of nodes alone — what continuity on each
-domain U', V', W' needs (paper s.6).
+domain U', V', W' of the paper's planner needs. They are computed in closed form per pair of
+nodes (:func:`route_moves`), so the planner needs no table whose size grows with n.
 """
 
 from __future__ import annotations
 
 import dataclasses
 import functools
-import heapq
 
 import numpy as np
 
-__all__ = ["Network", "network", "Route", "routes", "ROUTES"]
+__all__ = ["Network", "network", "Route", "routes", "route_moves", "ROUTES"]
 
 ROUTES = ("zigzag", "shortest")
 """Route policies: ``"zigzag"`` follows the paper's zigzag circle (n = 3; for other n, where no
@@ -68,6 +68,7 @@ class Network:
 
     @property
     def num_nodes(self) -> int:
+        """Number of nodes M = 2n + n(n − 1)."""
         return len(self.node_names)
 
     @property
@@ -88,7 +89,11 @@ class Network:
         return graph_betti_number(self.num_nodes, self.num_edges, self.num_components())
 
     def num_components(self) -> int:
-        """Connected components of N (1 for every n ≥ 1), by union-find over the edges."""
+        """Connected components of N (1 for every n ≥ 1), by union-find over the edges.
+
+        Returns:
+            The number of components.
+        """
         parent = list(range(self.num_nodes))
 
         def find(x: int) -> int:
@@ -102,17 +107,34 @@ class Network:
         return len({find(x) for x in range(self.num_nodes)})
 
     def node_index(self, name: str) -> int:
-        """Index of a node by its name, e.g. ``"CC(1,2)"`` (circles from 1)."""
+        """Index of a node by its name.
+
+        Args:
+            name: e.g. ``"CC(1,2)"`` (circles numbered from 1; spaces are ignored).
+
+        Returns:
+            The node's index in ``node_names``.
+
+        Raises:
+            ValueError: no node has that name.
+        """
         return self.node_names.index(name.replace(" ", ""))
 
     # -- indices ---------------------------------------------------------------------------
     def ja(self, i: int) -> int:
+        """Index of JA(i) (circles from 0): ``i``."""
         return i
 
     def jb(self, j: int) -> int:
+        """Index of JB(j) (circles from 0): ``n + j``."""
         return self.n + j
 
     def cc(self, i: int, j: int) -> int:
+        """Index of CC(i, j) (circles from 0): ``2n + i(n − 1) + j``, less 1 where j > i.
+
+        Raises:
+            ValueError: ``i == j``.
+        """
         if i == j:
             raise ValueError("CC(i, j) needs i != j")
         return 2 * self.n + i * (self.n - 1) + (j if j < i else j - 1)
@@ -120,10 +142,17 @@ class Network:
     # -- moves: edge e forwards is move 2e, backwards 2e + 1; move 2E + m stays at node m -----
     @property
     def num_moves(self) -> int:
+        """Number of move ids: 2E edge traversals and M stays."""
         return 2 * self.num_edges + self.num_nodes
 
     def move_table(self) -> dict[str, np.ndarray]:
-        """Per move: circles ``(·, 2)``, start and end angles ``(·, 2)``, from and to nodes."""
+        """The moves as arrays indexed by move id.
+
+        Returns:
+            A dict of ``"circle"`` int32 ``(num_moves, 2)``, ``"start"`` and ``"end"`` float
+            ``(num_moves, 2)`` angles of A and B, and ``"nodes"`` int32 ``(num_moves, 2)``
+            (from node, to node).
+        """
         fwd_back = np.stack([self.edge_start, self.edge_end], 1)          # (E, 2 ends, 2)
         start = np.stack([fwd_back[:, 0], fwd_back[:, 1]], 1).reshape(-1, 2)
         end = np.stack([fwd_back[:, 1], fwd_back[:, 0]], 1).reshape(-1, 2)
@@ -140,9 +169,13 @@ class Network:
     def zigzag_cycle(self) -> tuple[int, ...] | None:
         """The paper's zigzag circle as a node sequence starting at JA(1), or None.
 
-        The rule (SPEC s.4): at JA(i) B enters circle next(i); at JB(j) A enters circle next(j);
-        at CC(i, j) the robot whose circle follows the other's returns to v through the second
+        The rule: at JA(i) B enters circle next(i); at JB(j) A enters circle next(j); at
+        CC(i, j) the robot whose circle follows the other's returns to v through the second
         half. It closes into one cycle through every node only for n = 3.
+
+        Returns:
+            The M node indices in the order of the cycle, or None where the rule does not
+            close into one cycle through every node.
         """
         n = self.n
         if n < 2:
@@ -166,7 +199,15 @@ class Network:
         return tuple(cycle) if len(cycle) == self.num_nodes else None
 
     def edge_between(self, u: int, w: int, ccw_only: bool = False) -> int | None:
-        """The move from node u to node w along one semicircle: ccw first, then lowest id."""
+        """The move from node u to node w along one semicircle: ccw first, then lowest id.
+
+        Args:
+            u, w: node indices.
+            ccw_only: allow forward (counterclockwise) moves only.
+
+        Returns:
+            The move id, or None where no semicircle joins u to w.
+        """
         for move in range(2 * self.num_edges):
             e, backwards = divmod(move, 2)
             if backwards and ccw_only:
@@ -179,7 +220,17 @@ class Network:
 
 @functools.cache
 def network(n_circles: int) -> Network:
-    """Build N for the wedge of ``n_circles`` ≥ 1 circles (cached)."""
+    """Build N for the wedge of ``n_circles`` circles (cached).
+
+    Args:
+        n_circles: number of circles, an integer ≥ 1.
+
+    Returns:
+        The :class:`Network`.
+
+    Raises:
+        ValueError: ``n_circles`` is not an integer ≥ 1.
+    """
     n = int(n_circles)
     if n != n_circles or n < 1:
         raise ValueError(f"n_circles must be an integer >= 1, got {n_circles!r}")
@@ -247,61 +298,192 @@ class Route:
 
     @property
     def max_moves(self) -> int:
+        """Width L of the table: the most moves of any route (at least 1)."""
         return self.moves.shape[-1]
 
 
-def _dijkstra(net: Network, source: int, ccw_only: bool) -> dict[int, tuple[float, tuple]]:
-    """Shortest routes from ``source``; ties broken by the lexicographically smallest move list."""
-    adjacency: dict[int, list[tuple[int, int, float]]] = {u: [] for u in range(net.num_nodes)}
-    for move in range(2 * net.num_edges):
-        e, backwards = divmod(move, 2)
-        if backwards and ccw_only:
-            continue
-        a, b = net.edge_nodes[e][::-1] if backwards else net.edge_nodes[e]
-        adjacency[int(a)].append((move, int(b), float(net.edge_length[e])))
-    best: dict[int, tuple[float, tuple]] = {}
-    heap: list[tuple[float, tuple, int]] = [(0.0, (), source)]
-    while heap:
-        dist, path, node = heapq.heappop(heap)
-        if node in best:
-            continue
-        best[node] = (dist, path)
-        for move, nxt, length in adjacency[node]:
-            if nxt not in best:
-                heapq.heappush(heap, (dist + length, (*path, move), nxt))
-    return best
+def _namespace(*arrays):
+    """jax.numpy when any argument is a JAX array or tracer, NumPy otherwise."""
+    import jax
+    import jax.numpy as jnp
+
+    return jnp if any(isinstance(x, jax.Array) for x in arrays) else np
+
+
+def _max_moves(n: int, policy: str) -> int:
+    """Width L of the route table: the most moves of any route of ``policy``."""
+    if policy == "zigzag" and n == 3:
+        return 11                       # all the way round the zigzag circle but one move
+    return {1: 1, 2: 3}.get(n, 4)        # length ≤ 2: at most four semicircles of length ½
+
+
+def _next_hops(xp, here, goal, n: int, policy: str):
+    """One step of the route from node ``here`` to node ``goal``: ``(move, next node)``.
+
+    The route of least travelled length whose move ids form the smallest sequence takes, at
+    each node, the smallest move id that stays on a shortest route to ``goal``. Distances on N
+    (in halves): a semicircle of a border circle is 1, one of D(k) is 2; JA(k) is 2 from every
+    JB, 4 from every other JA and 3 from every CC(i, ·) with i ≠ k (through JB of its B
+    circle), and symmetrically for JB; CC(i, j) is 3 from JA(k ≠ i) and JB(k ≠ j), 2 from
+    CC(i, ·) and CC(·, j) and 4 from the other cross centres. So the first move depends only on
+    the kinds of the two nodes and on which of their circles agree. Move ids are those of
+    :meth:`Network.move_table`: from JA(k) the border moves come first, by ascending circle of
+    B, then D(k) (JB(k) alike, by the circle of A); from CC(i, j) the move to JA(i) comes
+    before the one to JB(j). Where two semicircles join the same two nodes the smaller allowed
+    id is taken: for CC → JA, CC → JB and JA(k) → JB(k) the backward move along the first
+    semicircle (1 mod 4), or with counterclockwise moves only (``"zigzag"``) the forward move
+    along the second (2 mod 4).
+    """
+    p = n * (n - 1)
+    back = 1 if policy == "shortest" else 2        # move id of a return to a j-point, mod 4
+    here_cc, goal_cc = here - 2 * n, goal - 2 * n
+    row, col = here_cc // max(n - 1, 1), here_cc % max(n - 1, 1)
+    x, y = row, col + (col >= row)                 # CC(x, y) at ``here``
+    g_row, g_col = goal_cc // max(n - 1, 1), goal_cc % max(n - 1, 1)
+    gx = xp.where(goal < n, goal, g_row)           # circle of A at ``goal`` (JA, CC)
+    gy = xp.where(goal < 2 * n, goal - n, g_col + (g_col >= g_row))   # of B (JB, CC)
+    k = xp.where(here < n, here, here - n)         # the circle of a j-point ``here``
+    other = (k == 0).astype(np.int32)              # the smallest circle but k
+
+    def cc(i, j):                                  # CC(i, j) - 2n, for i != j
+        return i * (n - 1) + j - (j > i)
+
+    # From JA(k): B enters circle y (to reach CC(·, y) or JB(y)), or the smallest other circle
+    # (to reach another JA); where y = k, A leaves through D(k) instead.
+    j = xp.where(goal < n, other, gy)
+    from_ja = xp.where(j == k, 8 * p + 4 * k + back, 4 * cc(k, j))
+    to_ja = xp.where(j == k, n + k, 2 * n + cc(k, j))
+    # From JB(k), symmetrically for A.
+    i = xp.where((goal >= n) & (goal < 2 * n), other, gx)
+    from_jb = xp.where(i == k, 8 * p + 4 * k, 4 * p + 4 * cc(i, k))
+    to_jb = xp.where(i == k, k, 2 * n + cc(i, k))
+    # From CC(x, y): B returns to v (to JB(y)) for JB(y), for a JA(i) with i != x and for a
+    # CC(·, y); A returns (to JA(x)) otherwise.
+    to_b = (goal == n + y) | ((goal < n) & (gx != x)) | ((goal >= 2 * n) & (gy == y))
+    from_cc = to_b.astype(np.int32) * (4 * p) + 4 * cc(x, y) + back
+    to_cc = xp.where(to_b, n + y, x)
+    move = xp.where(here < n, from_ja, xp.where(here < 2 * n, from_jb, from_cc))
+    step = xp.where(here < n, to_ja, xp.where(here < 2 * n, to_jb, to_cc))
+    stay = here == goal
+    return xp.where(stay, 8 * p + 4 * n + goal, move), xp.where(stay, goal, step)
+
+
+def _zigzag_moves(xp, node_i, node_f, net: Network):
+    """Routes along the zigzag circle: ``(*batch, M - 1)`` moves, padded with stays."""
+    cycle = net.zigzag_cycle()
+    m = net.num_nodes
+    hops = np.array([net.edge_between(cycle[k], cycle[(k + 1) % m], ccw_only=True)
+                     for k in range(m)], np.int32)
+    where = np.argsort(np.array(cycle)).astype(np.int32)        # position of each node
+    pos_i, pos_f = xp.asarray(where)[node_i], xp.asarray(where)[node_f]
+    steps = (pos_f - pos_i) % m
+    k = xp.arange(m - 1, dtype=np.int32)
+    hop = xp.asarray(hops)[(pos_i[..., None] + k) % m]
+    return xp.where(k < steps[..., None], hop, 2 * net.num_edges + node_f[..., None])
+
+
+def route_moves(node_i, node_f, n_circles: int, policy: str = "zigzag"):
+    """The moves of the routes of ``policy`` from nodes ``node_i`` to nodes ``node_f``.
+
+    ``"shortest"`` (and ``"zigzag"`` for n ≠ 3, with ccw moves only) takes the route of least
+    travelled length; of several such routes the one whose move ids, read in order, form the
+    smallest sequence. ``"zigzag"`` for n = 3 follows the zigzag circle from node_i to node_f.
+    Computed elementwise in closed form (no table), with NumPy for NumPy input and inside
+    ``jit`` for JAX input.
+
+    Args:
+        node_i, node_f: integer node indices of :func:`network` ``(n_circles)``; their batch
+            shapes broadcast together.
+        n_circles: number of circles (static).
+        policy: one of :data:`ROUTES`.
+
+    Returns:
+        int32 ``(*batch, L)`` move ids (:meth:`Network.move_table`), the route followed by
+        "stay at node_f" moves; ``L`` is :attr:`Route.max_moves`. A node outside
+        ``[0, num_nodes)`` gives moves −1 (traced input) or raises (concrete input).
+
+    Raises:
+        ValueError: unknown policy, bad ``n_circles``, or a concrete node index out of range.
+        TypeError: node indices that are not integers.
+    """
+    net = network(n_circles)
+    if policy not in ROUTES:
+        raise ValueError(f"route must be one of {ROUTES}, got {policy!r}")
+    xp = _namespace(node_i, node_f)
+    node_i, node_f = xp.asarray(node_i), xp.asarray(node_f)
+    for name, x in (("node_i", node_i), ("node_f", node_f)):
+        if not np.issubdtype(x.dtype, np.integer):
+            raise TypeError(f"{name} must hold integer node indices, got dtype {x.dtype}")
+        if xp is np and x.size and not ((x >= 0) & (x < net.num_nodes)).all():
+            bad = tuple(np.argwhere((x < 0) | (x >= net.num_nodes))[0].tolist())
+            where = f"[{', '.join(map(str, bad))}]" if bad else ""
+            raise ValueError(f"{name}{where} = {x[bad]} is not a node index in "
+                             f"[0, {net.num_nodes})")
+    shape = xp.broadcast_shapes(node_i.shape, node_f.shape)
+    here = xp.broadcast_to(node_i, shape).astype(np.int32)
+    goal = xp.broadcast_to(node_f, shape).astype(np.int32)
+    if policy == "zigzag" and net.zigzag_cycle() is not None:
+        moves = _zigzag_moves(xp, here, goal, net)
+    else:
+        steps = []
+        for _ in range(_max_moves(net.n, policy)):
+            move, here = _next_hops(xp, here, goal, net.n, policy)
+            steps.append(move)
+        moves = xp.stack(steps, -1)
+    ok = (node_i >= 0) & (node_i < net.num_nodes) & (node_f >= 0) & (node_f < net.num_nodes)
+    return xp.where(xp.broadcast_to(ok, shape)[..., None], moves, -1).astype(np.int32)
+
+
+def _table_rows(sources, n: int, policy: str):
+    """Rows of the route table: moves, number of moves and twice the length of each route."""
+    net = network(n)
+    xp = _namespace(sources)
+    moves = route_moves(sources[:, None], xp.arange(net.num_nodes, dtype=np.int32), n, policy)
+    twice = np.concatenate([np.repeat(2 * net.edge_length, 2), np.zeros(net.num_nodes)])
+    counts = (moves < 2 * net.num_edges).sum(-1, dtype=np.int32)
+    return moves, counts, xp.asarray(twice.astype(np.int32))[moves].sum(-1, dtype=np.int32)
+
+
+@functools.cache
+def _compiled_rows(n: int, policy: str):
+    """:func:`_table_rows`, compiled (for large tables)."""
+    import jax
+
+    return jax.jit(functools.partial(_table_rows, n=n, policy=policy))
 
 
 @functools.cache
 def routes(n_circles: int, policy: str = "zigzag") -> Route:
-    """The route table of ``policy`` for the wedge of ``n_circles`` circles (cached)."""
+    """The route table of ``policy`` between every two nodes (cached).
+
+    The table holds :func:`route_moves` for all ``M²`` pairs of nodes, so its size grows as
+    n⁴; the planner does not build it, it evaluates :func:`route_moves` per pair.
+
+    Args:
+        n_circles: number of circles of the wedge, ≥ 1.
+        policy: one of :data:`ROUTES`.
+
+    Returns:
+        The :class:`Route` with ``moves`` int32 ``(M, M, L)``, ``num_moves`` int32 ``(M, M)``
+        and ``length`` float ``(M, M)``.
+
+    Raises:
+        ValueError: unknown policy or bad ``n_circles``.
+    """
     if policy not in ROUTES:
         raise ValueError(f"route must be one of {ROUTES}, got {policy!r}")
     net = network(n_circles)
     m = net.num_nodes
-    table: list[list[tuple]] = [[() for _ in range(m)] for _ in range(m)]
-    cycle = net.zigzag_cycle() if policy == "zigzag" else None
-    if cycle is not None:
-        hops = [net.edge_between(cycle[k], cycle[(k + 1) % m], ccw_only=True) for k in range(m)]
-        for a in range(m):
-            for b in range(m):
-                steps = (b - a) % m
-                table[cycle[a]][cycle[b]] = tuple(hops[(a + k) % m] for k in range(steps))
-    else:
-        for a in range(m):
-            for b, (_, path) in _dijkstra(net, a, ccw_only=policy == "zigzag").items():
-                table[a][b] = path
-    width = max(1, max(len(p) for row in table for p in row))
-    moves = np.empty((m, m, width), np.int32)
-    counts = np.zeros((m, m), np.int32)
-    lengths = np.zeros((m, m))
-    move_len = np.concatenate([np.repeat(net.edge_length, 2), np.zeros(m)])
-    for a in range(m):
-        for b in range(m):
-            path = table[a][b]
-            moves[a, b] = list(path) + [2 * net.num_edges + b] * (width - len(path))
-            counts[a, b] = len(path)
-            lengths[a, b] = move_len[moves[a, b]].sum()
+    moves = np.empty((m, m, _max_moves(net.n, policy)), np.int32)
+    counts, lengths = np.empty((m, m), np.int32), np.empty((m, m))
+    big = m * m > 1 << 20                           # large tables: a compiled row kernel
+    rows = max(1, (1 << (20 if big else 14)) // m)
+    for lo in range(0, m, rows):
+        sources = np.arange(lo, lo + rows, dtype=np.int32) % m      # the last block wraps
+        block = _compiled_rows(net.n, policy)(sources) if big else \
+            _table_rows(sources, net.n, policy)
+        moves[lo:lo + rows], counts[lo:lo + rows], twice = (np.asarray(x)[:m - lo] for x in block)
+        lengths[lo:lo + rows] = twice * 0.5           # lengths are multiples of ½: exact
     return Route(policy, moves, counts, lengths)
 
 
@@ -312,7 +494,7 @@ NODE, CROSS, DIAGONAL = 0, 1, 2
 
 
 def classify(r, same, n_circles: int):
-    """Classify r = r(P) ∈ N and give the paper's first step r(P) → CN(P) (SPEC s.4, step 2).
+    """Classify r = r(P) ∈ N and give the paper's first step r(P) → CN(P).
 
     Args:
         r: the retracted :class:`~wedgejax.Config` (exactly on N).

@@ -23,7 +23,7 @@ from ._analyze import (
 from ._differentiable import COSTS, path_cost, plan_length, time_at_unit_speed, travelled_length
 from ._explain import DOMAIN_NAMES, explain
 from ._homology import betti_numbers, topological_complexity
-from ._network import CROSS, DIAGONAL, NODE, ROUTES, Network, Route, network, routes
+from ._network import CROSS, DIAGONAL, NODE, ROUTES, Network, Route, network, route_moves, routes
 from ._optimal import discretization_bound, optimal_length, optimal_path
 from ._planner import (
     FINAL,
@@ -86,7 +86,7 @@ __all__ = [
     "default_chunk",
     "jump", "analyze_pairs", "AnalysisResult", "Directions", "make_directions", "run_analysis",
     "scaling", "summarize", "slice_grid", "random_pairs", "targeted_pairs",
-    "Network", "network", "Route", "routes", "ROUTES", "NODE", "CROSS", "DIAGONAL",
+    "Network", "network", "Route", "routes", "route_moves", "ROUTES", "NODE", "CROSS", "DIAGONAL",
     "betti_numbers", "topological_complexity", "explain", "DOMAIN_NAMES",
     "Plan", "plan", "sample", "path_at", "plan_paths", "domain", "is_node_point",
     "default_route", "PRELIMINARY", "FIRST", "MAIN", "THIRD", "FINAL", "STEP_NAMES",

@@ -23,6 +23,7 @@ from __future__ import annotations
 import html
 import math
 import os
+import re
 import textwrap
 from collections.abc import Mapping, Sequence
 from typing import TYPE_CHECKING, Any
@@ -37,8 +38,8 @@ if TYPE_CHECKING:
 
 __all__ = ["slice_images", "jump_map", "detection_map", "domain_map", "scaling_plot",
            "jump_figure", "detection_figure", "domains_figure", "scaling_figure",
-           "proof_figure", "headline", "caption", "save_maps", "DOMAIN_COLORS",
-           "RULES"]
+           "proof_figure", "headline", "caption", "save_maps", "sample_groups", "goal_words",
+           "detector_rule", "DOMAIN_COLORS", "RULES"]
 
 # Okabe–Ito colours.
 _BLACK, _ORANGE, _SKY, _GREEN = "#000000", "#E69F00", "#56B4E9", "#009E73"
@@ -57,6 +58,12 @@ _SPECIAL = ("A special (node) point: one robot exactly at the junction v, or the
 _PREDICTED_BAND = dict(color=_SKY, alpha=0.6)
 _MISMATCH = dict(color=_VERMILLION, s=90, linewidths=2.2, zorder=6)
 _COLLISION = "#FFFFFF"
+
+# Font sizes (points): readable when the 1600 px proof picture is shown about 900 px wide.
+_TICK_PT, _LABEL_PT, _LEGEND_PT, _CAPTION_PT, _PANEL_PT = 10, 10.5, 10.5, 11.5, 12.5
+_HEAD_PT, _SUB_PT = 17, 12.5
+_BELOW_IN = 0.75
+"""Inches under a flat picture taken by its tick labels and x label (the legend starts there)."""
 
 MAX_PIXELS = 320
 """Images wider than this are max-pooled for display, so one-sample lines (the vertex lines
@@ -128,35 +135,44 @@ def _display(image: np.ndarray, n: int, grow: int = 0, max_pixels: int = MAX_PIX
 
 
 def _frame(ax: Axes, n: int, title: str) -> None:
-    """Axes of the flat picture: angles (v, ½) below and left, circle numbers above and right."""
+    """Axes of the flat picture: angles 0, ½, 1 below and left, circles above and right.
+
+    A square's edges 0 and 1 are both the junction v; between two squares the tick reads "1|0"
+    (the end of one circle, the start of the next).
+    """
     ticks = [k + f for k in range(n) for f in (0.0, 0.5)] + [n]
-    names = ["v" if f == 0 else "½" for k in range(n) for f in (0.0, 0.5)] + ["v"]
-    ax.set_xticks(ticks, names, fontsize=8)
-    ax.set_yticks(ticks, names, fontsize=8)
+    names = ["0" if k == 0 else "1|0" for k in range(n)]
+    names = [x for k in range(n) for x in (names[k], "½")] + ["1"]
+    ax.set_xticks(ticks, names, fontsize=_TICK_PT)
+    ax.set_yticks(ticks, names, fontsize=_TICK_PT)
     ax.set_xlim(0, n)
     ax.set_ylim(0, n)
     ax.set_aspect("equal")
     centres = [k + 0.5 for k in range(n)]
     top = ax.secondary_xaxis("top")
-    top.set_xticks(centres, [f"A on circle {k + 1}" for k in range(n)], fontsize=8)
+    top.set_xticks(centres, [f"A on circle {k + 1}" for k in range(n)], fontsize=_TICK_PT)
     right = ax.secondary_yaxis("right")
-    right.set_yticks(centres, [f"B on circle {k + 1}" for k in range(n)], fontsize=8,
+    right.set_yticks(centres, [f"B on circle {k + 1}" for k in range(n)], fontsize=_TICK_PT,
                      rotation=90, va="center")
     for axis in (top, right):
         axis.tick_params(length=0)
     for spine in [*ax.spines.values(), *top.spines.values(), *right.spines.values()]:
         spine.set_color(_GREY)
         spine.set_linewidth(0.6)
-    ax.set_xlabel("robot A: fraction of a turn from the junction v", fontsize=8.5)
-    ax.set_ylabel("robot B: fraction of a turn from v", fontsize=8.5)
-    ax.set_title(title, fontsize=10.5, weight="bold")
+    ax.set_xlabel("robot A: turns from the junction v (0 and 1 are both v)", fontsize=_LABEL_PT)
+    ax.set_ylabel("robot B: turns from v (0 and 1 are both v)", fontsize=_LABEL_PT)
+    ax.set_title(title, fontsize=_PANEL_PT, weight="bold")
 
 
 def _legend(ax: Axes, handles: Sequence[Any]) -> None:
-    """The legend under the axes, past the tick labels and x label (0.62 inch)."""
-    height = ax.get_position().height * ax.get_figure().get_size_inches()[1]
-    ax.legend(handles=list(handles), loc="upper left", bbox_to_anchor=(-0.02, -0.6 / height),
-              fontsize=8, frameon=False, handlelength=2.2, borderaxespad=0.0)
+    """The legend under the axes, past the tick labels and x label; long labels wrapped."""
+    w, h = ax.get_figure().get_size_inches()
+    box = ax.get_position()
+    for handle in handles:
+        handle.set_label(_wrap(handle.get_label(), box.width * w + 0.1, _LEGEND_PT))
+    ax.legend(handles=list(handles), loc="upper left",
+              bbox_to_anchor=(-0.02, -_BELOW_IN / (box.height * h)), fontsize=_LEGEND_PT,
+              frameon=False, handlelength=2.2, borderaxespad=0.0)
 
 
 def _num(x: float | None) -> str:
@@ -210,10 +226,14 @@ def jump_map(ax: Axes, images: Mapping[str, np.ndarray], n_circles: int, delta: 
     if off.size:
         handles.append(Patch(color=cmap(norm(max(float(np.median(off)), lo))), label=(
             f"dark: the path moves little (median J = {np.median(off):.2g}, "
-            f"largest {off.max():.2g})")))
-    _layer(ax, np.isnan(images["domain"]), n_circles, _GREY, grow=0, zorder=3)
+            f"largest {off.max():.2g} = {off.max() / delta:.3g} × δ)")))
+        handles.append(Patch(color=cmap(norm(max(float(np.quantile(off, 0.999)), lo))), label=(
+            "purple glow at the square corners: both robots near v. The path is steep there "
+            "(a small nudge moves it more) but still continuous: its move shrinks with δ")))
+    _layer(ax, np.isnan(images["domain"]), n_circles, _GREY, grow=1, zorder=3)
     handles.append(Patch(fc=_GREY, ec=_GREY,
-                         label="grey: collision, both robots at the same point (skipped)"))
+                         label="grey diagonal: collision, both robots at the same point "
+                               "(not allowed, skipped)"))
     _legend(ax, handles)
     _frame(ax, n_circles, title or f"How far the path moves when the start moves by δ = {delta:g}")
     return im
@@ -263,7 +283,7 @@ def _zoom(ax: Axes, images: Mapping[str, np.ndarray], n: int) -> bool:
     pred = images["predicted"][np.ix_(rows, cols)]
     valid = np.isfinite(images["domain"][np.ix_(rows, cols)])
     x, y = np.meshgrid(cols * n / side, rows * n / side)
-    inset = ax.inset_axes((1.14, 0.08, 0.74, 0.74), transform=ax.transData, label="magnified")
+    inset = ax.inset_axes((1.13, 0.04, 0.72, 0.72), transform=ax.transData, label="magnified")
     inset.scatter(x[pred], y[pred], s=150, color=_SKY, alpha=_PREDICTED_BAND["alpha"],
                   linewidths=0)
     inset.scatter(x[valid & ~det], y[valid & ~det], s=3, color=_GREY, linewidths=0)
@@ -276,7 +296,8 @@ def _zoom(ax: Axes, images: Mapping[str, np.ndarray], n: int) -> bool:
     inset.set_ylim(y.min() - pad, y.max() + pad)
     inset.set_xticks([])
     inset.set_yticks([])
-    inset.set_title("magnified:\none dot per sample", fontsize=7, pad=2, linespacing=1.0)
+    inset.set_title("magnified:\none dot per start", fontsize=_LEGEND_PT - 1, pad=2,
+                    linespacing=1.0)
     for spine in inset.spines.values():
         spine.set_color(_GREY)
     ax.indicate_inset_zoom(inset, edgecolor=_GREY, alpha=1.0, lw=1.0)
@@ -313,11 +334,13 @@ def detection_map(ax: Axes, images: Mapping[str, np.ndarray], n_circles: int,
     counts = {"detected": int(det.sum()), "predicted": int(pred.sum()),
               "detected_not_predicted": int(extra.sum()),
               "predicted_not_detected": int(missed.sum())}
+    starts = int(np.isfinite(images["domain"]).sum())
     handles = [
         Patch(**_PREDICTED_BAND, label=f"predicted jumps: one robot exactly at v "
-                                       f"({counts['predicted']:,} samples)"),
+                                       f"({counts['predicted']:,} starts)"),
         Line2D([], [], color=_BLACK, lw=3, marker="o", ms=4,
-               label=f"detected jumps ({counts['detected']:,} samples)"),
+               label=f"detected jumps: {counts['detected']:,} of the {starts:,} grid starts "
+                     "shown here, goal fixed"),
         Line2D([], [], color=_VERMILLION, marker="x", ms=9, mew=2.2, ls="",
                label=f"mismatch, detected but not predicted: "
                      f"{_count(counts['detected_not_predicted'])}"),
@@ -333,17 +356,19 @@ def detection_map(ax: Axes, images: Mapping[str, np.ndarray], n_circles: int,
 
 
 def domain_map(ax: Axes, images: Mapping[str, np.ndarray], n_circles: int,
-               title: str | None = None) -> None:
+               title: str | None = None, elsewhere: str = "") -> None:
     """The planner's rules U', V', W' over the slice (:func:`~wedgejax.domain`), collisions white.
 
     Rule boundaries (one sample wide) are widened by the max-pooling and one dilation, higher
-    rule on top; the skipped collision points are drawn over them.
+    rule on top; the skipped collision points are drawn over them. Every rule has a legend
+    entry; one absent from the slice says why (and ``elsewhere``, e.g. where it is shown).
 
     Args:
         ax: the axes to draw on.
         images: the slice's images (:func:`slice_images`), each ``(nR, nR)``.
         n_circles: n.
         title: the panel's title.
+        elsewhere: text appended to the entry of a rule absent from the slice.
     """
     from matplotlib.colors import ListedColormap
     from matplotlib.patches import Patch
@@ -353,8 +378,12 @@ def domain_map(ax: Axes, images: Mapping[str, np.ndarray], n_circles: int,
     ax.imshow(shown, origin="lower", extent=extent, cmap=ListedColormap(DOMAIN_COLORS),
               vmin=-0.5, vmax=2.5, interpolation="nearest")
     _layer(ax, np.isnan(dom), n_circles, _COLLISION, grow=1, zorder=3)
-    present = sorted({int(d) for d in np.unique(dom) if np.isfinite(d)})
-    handles = [Patch(fc=DOMAIN_COLORS[d], ec=_GREY, lw=0.5, label=RULES[d]) for d in present]
+    present = {int(d) for d in np.unique(dom) if np.isfinite(d)}
+    why = {0: "it needs an ordinary goal", 1: "it needs exactly one of start, goal special",
+           2: "it needs a special goal"}
+    handles = [Patch(fc=DOMAIN_COLORS[d], ec=_GREY, lw=0.5,
+                     label=RULES[d] if d in present else
+                     f"{RULES[d]} (not in this slice: {why[d]}{elsewhere})") for d in range(3)]
     handles.append(Patch(fc=_COLLISION, ec=_GREY, lw=0.5,
                          label="white: collision, both robots at the same point (not allowed)"))
     _legend(ax, handles)
@@ -408,12 +437,12 @@ def scaling_plot(ax: Axes, scaling: Mapping[str, Any]) -> list[tuple[str, float]
         ax.loglog(deltas, jumps, marker=marker, ls=ls, ms=6, lw=2.2, color=color,
                   label=f"{_SCALING_WORDS.get(name, name)}: slope {slope:.2f}, {verdict}")
     ax.loglog(deltas, deltas, color=_GREY, ls="--", lw=1.6, label="J = δ: slope 1 (continuous)")
-    ax.set_xlabel("size δ of the nudge to the start (shrinking →)", fontsize=9)
-    ax.set_ylabel("how far the path moves, J(δ)", fontsize=9)
+    ax.set_xlabel("size δ of the nudge to the start (shrinking →)", fontsize=_LABEL_PT)
+    ax.set_ylabel("how far the path moves, J(δ)", fontsize=_LABEL_PT)
     ax.invert_xaxis()
     ax.grid(True, which="major", color="#E5E5E5", lw=0.8)
     _legend(ax, ax.get_legend_handles_labels()[0])
-    ax.set_title("Flat line: a jump; slope 1: continuous", fontsize=10.5, weight="bold")
+    ax.set_title("Flat line: a jump; slope 1: continuous", fontsize=_PANEL_PT, weight="bold")
     return slopes
 
 
@@ -424,11 +453,12 @@ def headline(summary: Mapping[str, Any]) -> tuple[str, str]:
 
     The headline counts the detected discontinuities on the predicted set with precision and
     recall (rounded down: "1.0" only when exact); the sub-line says in plain words whether the
-    two sets agree.
+    two sets agree and, with per-group summaries, where the samples come from.
 
     Args:
         summary: ``samples``, ``discontinuous``, ``predicted``, ``true_positives``,
-            ``precision``, ``recall`` (None: undefined) and optionally ``n_circles``.
+            ``precision``, ``recall`` (None: undefined) and optionally ``n_circles`` and
+            ``groups`` (name → its summary with ``samples``; see :func:`sample_groups`).
 
     Returns:
         ``(headline, sub_line)``.
@@ -446,7 +476,93 @@ def headline(summary: Mapping[str, Any]) -> tuple[str, str]:
     else:
         sub = (f"{pairs}: jumps where none is predicted: {_count(fp)}; predicted jumps not "
                f"found: {_count(fn)}.")
+    groups = sample_groups(summary)
+    if groups:
+        parts = [f"{k:,} {_GROUP_WORDS[name]}" for name, k in groups.items() if k]
+        sub += f" The {summary['samples']:,} pairs: {', '.join(parts)}."
     return line, sub
+
+
+_GROUP_WORDS = {"slices": "on grid slices (one shown below)",
+                "random": "random pairs over X × X",
+                "targeted": "targeted pairs near the special points"}
+
+
+def sample_groups(summary: Mapping[str, Any]) -> dict[str, int]:
+    """Where the judged samples of a run come from: grid slices, random, targeted pairs.
+
+    Args:
+        summary: a run's summary with ``groups`` (name → summary with ``samples``): the names
+            ``slice`` and ``node_slice`` are grid slices, ``random`` the random pairs, all
+            others targeted pairs.
+
+    Returns:
+        ``{"slices": k, "random": k, "targeted": k}``, summing to ``summary["samples"]``; empty
+        without ``groups``.
+
+    Raises:
+        ValueError: the groups do not add up to ``summary["samples"]``.
+    """
+    if "groups" not in summary:
+        return {}
+    out = {"slices": 0, "random": 0, "targeted": 0}
+    for name, group in summary["groups"].items():
+        kind = ("slices" if name in ("slice", "node_slice") else
+                "random" if name == "random" else "targeted")
+        out[kind] += int(group["samples"])
+    if sum(out.values()) != summary["samples"]:
+        raise ValueError(f"the groups hold {sum(out.values()):,} samples, the summary "
+                         f"{summary['samples']:,}")
+    return out
+
+
+def goal_words(goal: str) -> str:
+    """A configuration written ``A=2:0.35,B=3:0.80`` in words.
+
+    Args:
+        goal: the text of :meth:`~wedgejax.Config.parse` (robot=circle:fraction of a turn).
+
+    Returns:
+        ``"A on circle 2 at 0.35 turn, B on circle 3 at 0.80 turn"``; ``goal`` itself when it
+        is not of that form.
+    """
+    parts = [re.fullmatch(r"\s*([AB])\s*=\s*(\d+)\s*:\s*([0-9.eE+-]+)\s*", p)
+             for p in goal.split(",")]
+    if not parts or not all(parts):
+        return goal
+    return ", ".join(f"{m[1]} on circle {m[2]} at {m[3]} turn" for m in parts)
+
+
+def _goal_text(goal: str) -> str:
+    return f"{goal_words(goal)} (written {goal})"
+
+
+def detector_rule(summary: Mapping[str, Any]) -> str:
+    """The detector's rule in plain words, with the run's δ values and κ.
+
+    A start is a jump when J(δ₂) ≥ κ·δ₂ and J(δ₂) ≥ √(δ₂/δ₁)·J(δ₁) (δ₁ > δ₂ the last two
+    nudge sizes): the move is well above the nudge and does not shrink in proportion with it.
+
+    Args:
+        summary: ``deltas`` and optionally ``kappa`` (default: the analyzer's κ).
+
+    Returns:
+        One or two sentences.
+    """
+    d1, d2 = summary["deltas"][-2:]
+    kappa = summary.get("kappa")
+    if kappa is None:
+        from .._analyze import KAPPA as kappa
+    r = d1 / d2
+    return (f"The analyzer nudges each start by δ₁ = {d1:g} and δ₂ = {d2:g} in several "
+            f"directions. A start counts as a jump when, at δ₂, the path moves by at least "
+            f"{kappa:g} × δ₂ and that move shrinks less than {math.sqrt(r):.2g} times when the "
+            f"nudge shrinks {r:g} times: a continuous path's move shrinks {r:g} times too.")
+
+
+_BLACK_BOX = ("The analyzer treats the planner as a black box: it only plans nudged pairs and "
+              "measures how far the paths move. The prediction comes from the mathematics (a "
+              "jump exactly where one robot sits at v), not from the planner's code.")
 
 
 def _times(x: float | None) -> str:
@@ -470,20 +586,30 @@ def caption(summary: Mapping[str, Any]) -> str:
 def _details(summary: Mapping[str, Any]) -> str:
     d2 = summary["deltas"][-1]
     return (f"Predicted: a start or goal with exactly one robot within "
-            f"δ = {d2:g} of v. Cross centres (A and B on different circles, equally far from v) "
+            f"δ = {d2:g} of v. {detector_rule(summary)} Cross centres (A and B on different "
+            f"circles, equally far from v) "
             f"lie on a rule boundary but are no jump: there the path moves by at most "
             f"{_times(summary['removable_max_ratio'])}. Within one rule of the planner the path "
             f"moves by at most {_times(summary['U'])}, {_times(summary['V'])}, "
-            f"{_times(summary['W'])} (rules 1, 2, 3): each rule is continuous.")
+            f"{_times(summary['W'])} (rules 1, 2, 3): each rule is continuous. {_PROPORTIONAL} "
+            f"{_BLACK_BOX}")
+
+
+_PROPORTIONAL = ("\"At most c × δ\" means the path moves in proportion to the nudge: it "
+                 "shrinks to nothing with δ, so it is continuous, however steep (large c); a jump "
+                 "moves by a fixed amount whatever δ.")
 
 
 _JUMP_CAPTION = (
     "The planner computes a collision-free motion of both robots from a start to a goal. "
     "Each point is a start: robot A at x, robot B at y (see the axes); the goal is fixed. "
+    "Ticks count turns from the junction v on each circle: 0 and 1 are both v. "
     "Colour: J, how far the whole planned path moves (its worst point, in turns along the "
     "circles) when the start is nudged by δ\u00a0=\u00a0{delta:g} in several directions; log "
     "scale. "
-    "Bright lines are jumps; thin lines are drawn a few pixels wide so they stay visible.")
+    "Bright lines are jumps; thin lines are drawn a few pixels wide so they stay visible. "
+    "Near the square corners both robots are close to v: the path is steep there (a nudge "
+    "moves it more) but continuous.")
 
 _SCALING_CAPTION = (
     "Each line is one start/goal pair; the start is nudged by δ (x axis, shrinking to the "
@@ -502,12 +628,14 @@ def _agreement(counts: Mapping[str, int]) -> str:
             f"{_count(fp)}; band samples without a jump (rings): {_count(fn)}.")
 
 
-def _detection_caption(counts: Mapping[str, int], goal: str) -> str:
+def _detection_caption(counts: Mapping[str, int], goal: str,
+                       summary: Mapping[str, Any] | None = None) -> str:
+    rule = f" {detector_rule(summary)}" if summary is not None else ""
     return ("Each point is a start: robot A at x, robot B at y (see the axes); the goal is "
-            f"fixed at {goal}. Blue band: where the theory predicts a jump, one robot exactly "
-            "at the junction v (the edges of the squares). Black: where the analyzer measured "
-            "one, a move of the path that does not shrink with the nudge. "
-            + _agreement(counts))
+            f"fixed: {_goal_text(goal)}. Blue band: where the theory predicts a jump, one robot "
+            "exactly at the junction v (the edges of the squares). Black: where the analyzer "
+            f"measured one, a move of the path that does not shrink with the nudge.{rule} "
+            + _agreement(counts) + " " + _BLACK_BOX)
 
 
 def _rules_caption(images: Mapping[str, np.ndarray], goal: str, general: bool = True) -> str:
@@ -515,9 +643,13 @@ def _rules_caption(images: Mapping[str, np.ndarray], goal: str, general: bool = 
     dom = images["domain"]
     special = bool(np.any(dom[np.isfinite(dom)] == 2))
     rules = ("The planner follows one of three rules, chosen by whether start and goal are "
-             f"special. {_SPECIAL} ") if general else ""
-    return (f"{rules}The goal {goal} is {'a' if special else 'not a'} special point, so the "
-            f"start decides between rules {'2 and 3' if special else '1 and 2'}. The rule "
+             f"special (U', V', W' are the paper's names for their domains). {_SPECIAL} "
+             ) if general else ""
+    where = ("" if special else " Rule 3 needs a special goal: it appears in the second panel "
+             "of analyzer_domains.png.")
+    return (f"{rules}The goal ({goal_words(goal)}) is {'a' if special else 'not a'} special "
+            f"point, so the start decides between rules {'2 and 3' if special else '1 and 2'}."
+            f"{where if general else ''} The rule "
             "changes on the square edges (a robot at v: a real jump) and on the diagonals of "
             "the squares with A, B on different circles (cross centres: the rule changes, the "
             "path does not jump).")
@@ -545,34 +677,70 @@ def _layout(col_in: float | Sequence[float], title: tuple[str, str], captions: S
     """A figure with a headline and one column per caption: square plot, legend, caption.
 
     ``col_in``: the width of every column, or of each, in inches. Heights in inches: headline,
-    title and top labels (0.75), the plot (``side``), ticks and x label (0.62), legend (0.2 a
-    line), caption (0.155 a line). The headline is also the figure's label
-    (``fig.get_label()``), used by :func:`save_maps` and the index.
+    title and top labels (1.0), the plot (``side``), ticks and x label (:data:`_BELOW_IN`),
+    legend (``legend_lines`` lines; :func:`_fit` makes room if the drawn legends need more),
+    caption. The headline is also the figure's label (``fig.get_label()``), used by
+    :func:`save_maps` and the index.
     """
     cols = [float(c) for c in np.broadcast_to(col_in, (len(captions),))]
     starts = np.concatenate([[0.0], np.cumsum(cols)])
     width = float(starts[-1])
-    head = _wrap(title[0], width - 0.4, 15, bold=True)
-    sub = _wrap(title[1], width - 0.6, 10.5)
+    head = _wrap(title[0], width - 0.4, _HEAD_PT, bold=True)
+    sub = _wrap(title[1], width - 0.6, _SUB_PT)
     nh, ns = head.count("\n") + 1, sub.count("\n") + 1
-    texts = [_wrap(c, w - 0.45, 8.5) for c, w in zip(captions, cols, strict=True)]
-    caption_in = 0.155 * max(t.count("\n") + 1 for t in texts) + 0.2
-    legend_in = 0.2 * legend_lines + 0.1
-    head_in = 0.2 + 0.27 * nh + 0.2 * ns + 0.15
-    height = head_in + 0.75 + side + 0.62 + legend_in + caption_in
+    texts = [_wrap(c, w - 0.45, _CAPTION_PT) for c, w in zip(captions, cols, strict=True)]
+    line_in = _CAPTION_PT * 1.25 / 72
+    caption_in = line_in * max(t.count("\n") + 1 for t in texts) + 0.25
+    legend_in = _LEGEND_PT * 1.6 / 72 * legend_lines + 0.15
+    head_pt = 1.3 * (_HEAD_PT * nh + _SUB_PT * ns) / 72
+    head_in = 0.2 + head_pt + 0.2
+    height = head_in + 1.0 + side + _BELOW_IN + legend_in + caption_in
     fig = _new_figure((width, height))
     fig.set_label(f"{title[0]}. {title[1]}")
-    fig.text(0.5, 1 - 0.2 / height, head, ha="center", va="top", fontsize=15, weight="bold")
-    fig.text(0.5, 1 - (0.25 + 0.27 * nh) / height, sub, ha="center", va="top", fontsize=10.5,
-             color="#333333")
+    fig.text(0.5, 1 - 0.2 / height, head, ha="center", va="top", fontsize=_HEAD_PT,
+             weight="bold")
+    fig.text(0.5, 1 - (0.25 + 1.3 * _HEAD_PT * nh / 72) / height, sub, ha="center", va="top",
+             fontsize=_SUB_PT, color="#333333")
     axes = []
-    bottom = 0.62 + legend_in + caption_in
+    bottom = _BELOW_IN + legend_in + caption_in
     for start, text in zip(starts, texts, strict=False):
         axes.append(fig.add_axes(((start + 0.85) / width, bottom / height, side / width,
                                   side / height)))
         fig.text((start + 0.25) / width, caption_in / height, text, ha="left", va="top",
-                 fontsize=8.5, color="#222222")
+                 fontsize=_CAPTION_PT, color="#222222", label="<caption>")
     return fig, axes
+
+
+def _fit(fig: Figure, gap_in: float = 0.15) -> Figure:
+    """Make room between the drawn legends and the captions: the figure grows, never overlaps.
+
+    Everything above the captions' top moves up by the missing height (axes in inches kept, so
+    the legends move with their axes).
+    """
+    renderer = fig.canvas.get_renderer()
+    w, h = fig.get_size_inches()
+    dpi = fig.dpi
+    captions = [t for t in fig.texts if t.get_label() == "<caption>"]
+    if not captions:
+        return fig
+    top = max(t.get_position()[1] for t in captions) * h              # inches from the bottom
+    legends = [ax.get_legend() for ax in fig.axes if ax.get_legend() is not None]
+    low = min((lg.get_window_extent(renderer).y0 / dpi for lg in legends), default=top + gap_in)
+    extra = top + gap_in - low
+    if extra <= 0:
+        return fig
+    new_h = h + extra
+    for ax in fig.axes:
+        box = ax.get_position()
+        if box.y0 * h >= top:
+            ax.set_position((box.x0, (box.y0 * h + extra) / new_h, box.width,
+                             box.height * h / new_h))
+    for t in fig.texts:
+        x, y = t.get_position()
+        y_in = y * h + (extra if y * h > top else 0.0)
+        t.set_position((x, y_in / new_h))
+    fig.set_size_inches(w, new_h)
+    return fig
 
 
 def _colorbar(ax: Axes, im: Any) -> None:
@@ -582,14 +750,16 @@ def _colorbar(ax: Axes, im: Any) -> None:
     w, _ = fig.get_size_inches()
     cax = fig.add_axes((box.x1 + 0.42 / w, box.y0 + 0.1 * box.height, 0.14 / w, 0.8 * box.height),
                        label="<colorbar>")
-    fig.colorbar(im, cax=cax, label="J (log scale)")
+    bar = fig.colorbar(im, cax=cax)
+    bar.set_label("J (log scale)", fontsize=_LABEL_PT)
+    bar.ax.tick_params(labelsize=_TICK_PT)
 
 
 def _rule_facts(summary: Mapping[str, Any]) -> str:
     return (f"Measured over the whole run: at cross centres the path moves by at most "
             f"{_times(summary['removable_max_ratio'])}; within one rule by at most "
             f"{_times(summary['U'])}, {_times(summary['V'])}, {_times(summary['W'])} "
-            "(rules 1, 2, 3).")
+            f"(rules 1, 2, 3). {_PROPORTIONAL}")
 
 
 def _slice_headline(counts: Mapping[str, int], goal: str) -> tuple[str, str]:
@@ -598,7 +768,7 @@ def _slice_headline(counts: Mapping[str, int], goal: str) -> tuple[str, str]:
     precision = tp / det if det else None
     recall = tp / pred if pred else None
     return (f"{tp:,} of {det:,} detected discontinuities lie on the predicted set",
-            f"One slice: every start over the flat picture, goal {goal}; precision "
+            f"One slice: every start over the flat picture, goal {goal_words(goal)}; precision "
             f"{_num(precision)}, recall {_num(recall)} ({pred:,} samples predicted).")
 
 
@@ -629,30 +799,34 @@ def jump_figure(images: Mapping[str, np.ndarray], summary: Mapping[str, Any], n_
     title = (f"The path jumps by at least {on.min():.2g} at the {on.size:,} detected samples"
              if on.size else "No detected jump in this slice",
              (f"Elsewhere it moves by at most {off.max():.2g} when the start is nudged by "
-              f"δ\u00a0=\u00a0{d2:g} (goal {goal}): a jump does not shrink with δ.") if off.size
+              f"δ\u00a0=\u00a0{d2:g} (goal: {goal_words(goal)}): a jump does not shrink with "
+              "δ.") if off.size
              else f"Goal {goal}, start nudged by δ = {d2:g}.")
     fig, [ax] = _layout(7.2, title, [_JUMP_CAPTION.format(delta=d2)], legend_lines=3)
     im = jump_map(ax, images, n_circles, d2)
     _colorbar(ax, im)
-    return fig
+    return _fit(fig)
 
 
-def detection_figure(images: Mapping[str, np.ndarray], n_circles: int, goal: str) -> Figure:
+def detection_figure(images: Mapping[str, np.ndarray], n_circles: int, goal: str,
+                     summary: Mapping[str, Any] | None = None) -> Figure:
     """``analyzer_detected.png``: detected vs predicted in one slice, headline from its counts.
 
     Args:
         images: the slice's images (:func:`slice_images`).
         n_circles: n.
         goal: the slice's P_f as text.
+        summary: the run's summary; with it the caption states the detector's rule
+            (:func:`detector_rule`).
 
     Returns:
         A matplotlib Figure on an Agg canvas; its label is the headline.
     """
     counts = _counts(images)
-    fig, [ax] = _layout(6.4, _slice_headline(counts, goal), [_detection_caption(counts, goal)],
-                        legend_lines=5)
+    fig, [ax] = _layout(6.4, _slice_headline(counts, goal),
+                        [_detection_caption(counts, goal, summary)], legend_lines=6)
     detection_map(ax, images, n_circles)
-    return fig
+    return _fit(fig)
 
 
 def domains_figure(images: Mapping[str, Mapping[str, np.ndarray]], goals: Mapping[str, str],
@@ -671,12 +845,13 @@ def domains_figure(images: Mapping[str, Mapping[str, np.ndarray]], goals: Mappin
     title = (f"Three rules, each continuous: within rule 1, 2, 3 a nudge δ moves the path by "
              f"at most {_times(summary['U'])}, {_times(summary['V'])}, {_times(summary['W'])}",
              "A rule is chosen by whether start and goal are special: one robot exactly at v, "
-             "or the robots on different circles equally far from v (a cross centre).")
+             "or the robots on different circles equally far from v (a cross centre). U', V', "
+             "W' are the paper's names for the rules' domains.")
     fig, axes = _layout(6.4, title, [_rules_caption(img, goals[name], general=False)
                                      for name, img in images.items()], legend_lines=3)
     for ax, (name, img) in zip(axes, images.items(), strict=True):
         domain_map(ax, img, n_circles, f"Which rule applies, goal {goals[name]}")
-    return fig
+    return _fit(fig)
 
 
 def scaling_figure(summary: Mapping[str, Any]) -> Figure:
@@ -698,9 +873,9 @@ def scaling_figure(summary: Mapping[str, Any]) -> Figure:
              f"The other {len(others)} shrink with the nudge (slopes {min(others):.2f} to "
              f"{max(others):.2f}; 1 means J proportional to δ): continuous." if others else
              "None shrinks with the nudge.")
-    fig, [ax] = _layout(6.6, title, [_SCALING_CAPTION], legend_lines=len(slopes) + 1)
+    fig, [ax] = _layout(7.2, title, [_SCALING_CAPTION], legend_lines=len(slopes) + 1)
     scaling_plot(ax, sweep)
-    return fig
+    return _fit(fig)
 
 
 def proof_figure(images: Mapping[str, np.ndarray], summary: Mapping[str, Any], n_circles: int,
@@ -717,15 +892,18 @@ def proof_figure(images: Mapping[str, np.ndarray], summary: Mapping[str, Any], n
         A matplotlib Figure on an Agg canvas; its label is the headline.
     """
     d2 = summary["deltas"][-1]
-    captions = [_JUMP_CAPTION.format(delta=d2), _detection_caption(_counts(images), goal),
+    captions = [_JUMP_CAPTION.format(delta=d2),
+                _detection_caption(_counts(images), goal, summary),
                 _rules_caption(images, goal) + " " + _rule_facts(summary)]
     fig, (a0, a1, a2) = _layout((5.8, 5.1, 5.1), headline(summary), captions, side=3.9,
-                                legend_lines=5)
+                                legend_lines=8)
     im = jump_map(a0, images, n_circles, d2, "1. How far the path moves if the start is nudged")
     _colorbar(a0, im)
-    detection_map(a1, images, n_circles, "2. Where it jumps: measured (black), predicted (blue)")
-    domain_map(a2, images, n_circles, "3. Which rule of the planner applies")
-    return fig
+    detection_map(a1, images, n_circles, "2. Jumps in this slice: measured (black), "
+                  "predicted (blue)")
+    domain_map(a2, images, n_circles, "3. Which rule of the planner applies",
+               elsewhere="; shown in analyzer_domains.png")
+    return _fit(fig)
 
 
 # -- the output folder ---------------------------------------------------------------------------
@@ -791,7 +969,7 @@ def save_maps(out: str | os.PathLike, slices: Mapping[str, tuple[AnalysisResult,
         "analyzer_jump.png": lambda: jump_figure(images["slice"], summary, n_circles,
                                                  goals["slice"]),
         "analyzer_detected.png": lambda: detection_figure(images["slice"], n_circles,
-                                                          goals["slice"]),
+                                                          goals["slice"], summary),
         "analyzer_domains.png": lambda: domains_figure(images, goals, summary, n_circles),
         "analyzer_scaling.png": lambda: scaling_figure(summary),
         "analyzer_proof.png": lambda: proof_figure(images["slice"], summary, n_circles,

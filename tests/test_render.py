@@ -486,3 +486,84 @@ def test_save_maps_writes_every_map_and_an_index(maps, tmp_path):
         assert (tmp_path / name).stat().st_size < 500_000
     with pytest.raises(ValueError, match="R=9 has 729 samples, got 576"):
         maps.save_maps(tmp_path, {"slice": (result, 9, GOAL)}, summary)
+
+
+def _with_groups(summary: dict, slices: int) -> dict:
+    """The summary of a run whose samples are ``slices`` grid starts, random and targeted."""
+    rest = summary["samples"] - slices
+    groups = {"slice": {"samples": slices}, "random": {"samples": rest - rest // 3},
+              "vertex": {"samples": rest // 3 - rest // 5}, "cross": {"samples": rest // 5},
+              "U": {"samples": 0}}
+    return dict(summary, groups=groups, kappa=10.0)
+
+
+def test_headline_says_where_the_samples_come_from(maps):
+    summary = _summary(_slice())
+    plain = maps.headline(summary)[1]
+    assert "grid slices" not in plain and maps.sample_groups(summary) == {}
+    full = dict(summary, samples=1_760_692)
+    full = _with_groups(full, 736_116)
+    groups = maps.sample_groups(full)
+    assert sum(groups.values()) == 1_760_692 and groups["slices"] == 736_116
+    assert groups["random"] == full["groups"]["random"]["samples"]
+    assert groups["targeted"] == (full["groups"]["vertex"]["samples"]
+                                  + full["groups"]["cross"]["samples"])
+    sub = maps.headline(full)[1]
+    assert f"The 1,760,692 pairs: 736,116 on grid slices (one shown below), " \
+           f"{groups['random']:,} random pairs over X × X, {groups['targeted']:,} targeted" in sub
+    with pytest.raises(ValueError, match="the groups hold"):
+        maps.sample_groups(dict(full, samples=5))
+
+
+def test_goal_and_detector_rule_in_words(maps):
+    assert maps.goal_words(GOAL) == "A on circle 2 at 0.35 turn, B on circle 3 at 0.80 turn"
+    assert maps.goal_words("somewhere") == "somewhere"
+    rule = maps.detector_rule({"deltas": [1e-3, 1e-4], "kappa": 10.0})
+    assert "δ₁ = 0.001 and δ₂ = 0.0001" in rule and "at least 10 × δ₂" in rule
+    assert "less than 3.2 times when the nudge shrinks 10 times" in rule
+    other = maps.detector_rule({"deltas": [1e-2, 1e-4], "kappa": 5.0})
+    assert "at least 5 × δ₂" in other and "less than 10 times when the nudge shrinks 100" in other
+    from wedgejax._analyze import KAPPA
+
+    assert f"at least {KAPPA:g} × δ₂" in maps.detector_rule({"deltas": [1e-3, 1e-4]})
+
+
+def _text_box(fig, artist):
+    return artist.get_window_extent(fig.canvas.get_renderer())
+
+
+def test_proof_picture_explains_itself_and_nothing_overlaps(maps):
+    res = 4 * maps.ZOOM_SAMPLES                                  # large enough to magnify
+    result = _slice(resolution=res)
+    images = maps.slice_images(result, res)
+    summary = _with_groups(_summary(result), int(np.sum(np.asarray(result.valid))))
+    fig = maps.proof_figure(images, summary, 3, GOAL)
+    a0, a1, a2 = _panels(fig)
+    labels = [[t.get_text().replace("\n", " ") for t in ax.get_legend().get_texts()]
+              for ax in (a0, a1, a2)]
+    starts = int(np.sum(np.asarray(result.valid)))
+    assert any(f"of the {starts:,} grid starts shown here, goal fixed" in t for t in labels[1])
+    assert any(t.startswith("rule 3 (W')") and "not in this slice" in t
+               and "analyzer_domains.png" in t for t in labels[2])
+    assert any("grey diagonal: collision" in t for t in labels[0])
+    assert any("steep" in t and "continuous" in t for t in labels[0])
+    ticks = [t.get_text() for t in a0.get_xticklabels()]
+    assert ticks == ["0", "½", "1|0", "½", "1|0", "½", "1"]            # no "v ½ v"
+    captions = [t for t in fig.texts if t.get_label() == "<caption>"]
+    text = " ".join(t.get_text().replace("\n", " ") for t in captions)
+    for phrase in ("black box", "A on circle 2 at 0.35 turn", "at least 10 × δ₂",
+                   "in proportion to the nudge", "0 and 1 are both v"):
+        assert phrase in text, phrase
+    assert min(t.get_fontsize() for t in captions) >= 11
+    assert min(t.get_fontsize() for ax in (a0, a1, a2)
+               for t in ax.get_legend().get_texts()) >= 10
+    [inset] = [a for a in a1.child_axes if a.get_label() == "magnified"]
+    assert inset.title.get_fontsize() >= 9
+    width = fig.get_size_inches()[0] * fig.dpi
+    boxes = [_text_box(fig, t) for t in captions]
+    for i, box in enumerate(boxes):                         # captions: inside, side by side
+        assert 0 <= box.x0 and box.x1 <= width
+        assert all(box.x1 <= other.x0 or other.x1 <= box.x0 for other in boxes[i + 1:])
+    top = max(b.y1 for b in boxes)
+    for ax in (a0, a1, a2):                                 # legends above every caption
+        assert _text_box(fig, ax.get_legend()).y0 > top

@@ -509,8 +509,9 @@ def test_headline_says_where_the_samples_come_from(maps):
     assert groups["targeted"] == (full["groups"]["vertex"]["samples"]
                                   + full["groups"]["cross"]["samples"])
     sub = maps.headline(full)[1]
-    assert f"The 1,760,692 pairs: 736,116 on grid slices (one shown below), " \
-           f"{groups['random']:,} random pairs over X × X, {groups['targeted']:,} targeted" in sub
+    assert (f"The 1,760,692 pairs: 736,116 on grid slices (one shown below), "
+            f"{groups['random']:,} random start/goal pairs anywhere, "
+            f"{groups['targeted']:,} targeted pairs near the special points.") in sub
     with pytest.raises(ValueError, match="the groups hold"):
         maps.sample_groups(dict(full, samples=5))
 

@@ -484,7 +484,7 @@ def headline(summary: Mapping[str, Any]) -> tuple[str, str]:
 
 
 _GROUP_WORDS = {"slices": "on grid slices (one shown below)",
-                "random": "random pairs over X × X",
+                "random": "random start/goal pairs anywhere",
                 "targeted": "targeted pairs near the special points"}
 
 

@@ -13,9 +13,12 @@ fraction of a turn from the junction v; circles numbered from 1). :func:`save_ma
 - ``index.html``: every map with one paragraph.
 
 Every map has a headline computed from the summary, a plain-words caption under each panel and
-a legend for every colour and line style. The palette is Okabe–Ito (colour-blind safe); sets of
-measure zero (lines of samples) are max-pooled and widened by a few display pixels, so they
-survive downscaling. matplotlib is imported inside the functions (Agg canvas, no pyplot state).
+a legend for every colour and line style; the captions say in words what the goal is, how the
+detector decides (:func:`detector_rule`) and where the run's samples come from
+(:func:`sample_groups`). Type is sized to stay legible at about 900 px wide. The palette is
+Okabe–Ito (colour-blind safe); sets of measure zero (lines of samples) are max-pooled and
+widened by a few display pixels, so they survive downscaling. matplotlib is imported inside
+the functions (Agg canvas, no pyplot state).
 """
 
 from __future__ import annotations

@@ -18,7 +18,7 @@ def test_explain_names_every_moving_step():
     assert lines[1].startswith("preliminary step: robot A moves counterclockwise on circle 1")
     assert "robot B moves clockwise on circle 2 from θ = 0.7 to the pole" in lines[1]
     assert lines[2] == ("first step: robot A moves counterclockwise on circle 1 from "
-                        "θ = 0.3333 to the pole")
+                        "θ = 0.333333 to the pole")
     assert lines[3] == ("main step: robot A moves counterclockwise on circle 1 from the pole "
                         "to the vertex")
     assert lines[4] == ("main step: robot A moves counterclockwise on circle 3 from the vertex "

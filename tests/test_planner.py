@@ -1,8 +1,9 @@
-"""The planner (SPEC s.4-6): guarantees, continuity, batching, failure values, recompilation."""
+"""The planner: guarantees, continuity, batching, failure values, recompilation."""
 
 from __future__ import annotations
 
 import logging
+from pathlib import Path
 
 import jax
 import jax.numpy as jnp
@@ -334,3 +335,25 @@ def test_eager_validation_is_one_cached_kernel(caplog):
     assert not [r for r in caplog.records if "Compiling" in r.getMessage()]
     with pytest.raises(ValueError, match=r"cfg\[3, 5\]: collision"):
         wj.validate(wj.Config(cfg.circle.at[3, 5].set(1), cfg.angle.at[3, 5].set(0.3)))
+
+
+_BASELINE = Path(__file__).parent / "data" / "plan_paths_baseline.npz"
+_CASES = [(dt, n, route, k) for dt in ("float32", "float64") for n, route in
+          ((3, "zigzag"), (4, "shortest")) for k in (65, 129)]
+
+
+@pytest.mark.parametrize(("dtype", "n", "route", "k"), _CASES)
+def test_plan_paths_bitwise_equal_to_stored_baseline(dtype, n, route, k):
+    # 32 random valid pairs per case (vertex and pole angles included), planned by the release
+    # before the input checks were unified: valid inputs must give the same bits.
+    data = np.load(_BASELINE)
+    key = f"{dtype}_n{n}_{route}"
+    with jax.enable_x64(dtype == "float64"):
+        start = wj.Config(jnp.asarray(data[key + "_start_circle"]),
+                          jnp.asarray(data[key + "_start_angle"]))
+        goal = wj.Config(jnp.asarray(data[key + "_goal_circle"]),
+                         jnp.asarray(data[key + "_goal_angle"]))
+        paths = wj.plan_paths(start, goal, num_samples=k, n_circles=n, route=route)
+        assert paths.angle.dtype == np.dtype(dtype)
+        np.testing.assert_array_equal(np.asarray(paths.circle), data[f"{key}_K{k}_circle"])
+        np.testing.assert_array_equal(np.asarray(paths.angle), data[f"{key}_K{k}_angle"])

@@ -1,4 +1,4 @@
-"""The physical space Γ, distances, collisions and validation (SPEC s.1)."""
+"""The physical space Γ, distances, collisions and validation."""
 
 from __future__ import annotations
 
@@ -87,17 +87,17 @@ def test_status_and_validate_name_the_reason_and_index(circle, angle, code, mess
 
 def test_validate_message_also_writes_the_entry_as_text():
     # Circle indices count from 0 in arrays and from 1 in 'A=c:θ' text (the CLI's input).
-    with pytest.raises(ValueError, match=r"circle=\[0, 3\].*\(A=1:0\.1,B=4:0\.2\)$") as err:
+    with pytest.raises(ValueError, match=r"entry is A=1:0\.1,B=4:0\.2 \(circles numbered") as err:
         wj.validate(wj.Config.of([0, 3], [0.1, 0.2]), 3, "goal")
-    assert "indices 0 … 2, written 1 … 3" in str(err.value)
+    assert "numbered 1 … 3 (0 … 2 in arrays)" in str(err.value)
 
 
 def test_validate_checks_container_dtype_and_shape():
     with pytest.raises(TypeError, match="Config"):
         wj.validate((0, 1))
-    with pytest.raises(ValueError, match="integer dtype"):
+    with pytest.raises(TypeError, match="integer dtype"):
         wj.validate(wj.Config(jnp.array([0.0, 1.0]), jnp.array([0.1, 0.2])))
-    with pytest.raises(ValueError, match="floating dtype"):
+    with pytest.raises(TypeError, match="float dtype"):
         wj.validate(wj.Config(jnp.array([0, 1]), jnp.array([0, 1])))
     with pytest.raises(ValueError, match="shape"):
         wj.validate(wj.Config.of([0, 1, 2], [0.1, 0.2, 0.3]))

@@ -3,9 +3,60 @@
 from __future__ import annotations
 
 import argparse
+import difflib
+import os
+import re
 import sys
+from pathlib import Path
 
-__all__ = ["main"]
+__all__ = ["main", "build_parser"]
+
+DESCRIPTION = """\
+Collision-free motion planning for two robots on a wedge of circles.
+
+Configurations are written A=<circle>:<angle>,B=<circle>:<angle>: circles numbered
+from 1, angles in fractions of a turn (0 is the vertex shared by all circles, 0.5 the
+pole), e.g. A=1:0.20,B=2:0.70."""
+
+MAX_CIRCLES = 100
+"""Largest ``--circles`` of ``plan`` (the route tables grow with n²)."""
+
+
+class UsageError(Exception):
+    """A user error: printed as one line, exit code 2."""
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse with one-line errors (and a hint to ``--help``) instead of usage dumps."""
+
+    def error(self, message: str):
+        raise UsageError(f"{message} (see '{self.prog} --help')")
+
+
+class _Formatter(argparse.ArgumentDefaultsHelpFormatter, argparse.RawDescriptionHelpFormatter):
+    """Defaults shown for every option that has one; descriptions kept as written."""
+
+    def _get_help_string(self, action: argparse.Action) -> str:
+        if action.required or action.default is None or action.help is None:
+            return action.help or ""
+        return super()._get_help_string(action)
+
+
+def _version() -> str:
+    from importlib import metadata
+
+    try:
+        return metadata.version("wedgejax")
+    except metadata.PackageNotFoundError:          # running from a source tree, not installed
+        from . import __version__
+        return __version__
+
+
+# -- plan ----------------------------------------------------------------------------------------
+
+def _check_circles(n: int) -> None:
+    if not 1 <= n <= MAX_CIRCLES:
+        raise UsageError(f"--circles must be 1 … {MAX_CIRCLES}, got {n}")
 
 
 def _plan(args: argparse.Namespace) -> int:
@@ -15,19 +66,40 @@ def _plan(args: argparse.Namespace) -> int:
     from ._planner import domain, plan
     from ._space import Config
 
+    _check_circles(args.circles)
     with jax.enable_x64(True):                  # exact decimal angles in the printout
-        start, goal = Config.parse(args.start), Config.parse(args.goal)
+        start = _parse(Config, args.start, args.circles, "--start")
+        goal = _parse(Config, args.goal, args.circles, "--goal")
         p = plan(start, goal, n_circles=args.circles, route=args.route)
         d = int(domain(start, goal, n_circles=args.circles))
         lines = _explain.explain(p)
         length = float(p.length)
-    name = _explain.DOMAIN_NAMES[d] if args.circles > 1 else ("non-antipodal", "antipodal")[d]
-    print(f"P_i = {start}   P_f = {goal}   (circles numbered 1 … {args.circles})")
+    name = (f"{_explain.DOMAIN_NAMES[d]}'" if args.circles > 1
+            else ("non-antipodal", "antipodal")[d])
+    print(f"P_i = {_echo(args.start)}   P_f = {_echo(args.goal)}   "
+          f"(circles numbered 1 … {args.circles}, angles in fractions of a turn)")
     print(f"domain: {name}   path length: {length:.6g}")
     for k, line in enumerate(lines):
         print(f"  {k}. {line}" if k else f"  {line}")
     return 0
 
+
+def _parse(config_cls, text: str, n_circles: int, option: str):
+    from ._space import validate
+
+    try:
+        return validate(config_cls.parse(text, n_circles=n_circles), n_circles)
+    except ValueError as err:
+        message = str(err).replace("invalid configuration cfg: ", "")
+        raise UsageError(f"{option} {text!r}: {message}") from None
+
+
+def _echo(text: str) -> str:
+    """The user's configuration text with spaces removed (their digits, not float noise)."""
+    return re.sub(r"\s+", "", text)
+
+
+# -- analyze -------------------------------------------------------------------------------------
 
 def _analyze(args: argparse.Namespace) -> int:
     from ._analyze import run_analysis
@@ -43,45 +115,139 @@ def _analyze(args: argparse.Namespace) -> int:
     return 0
 
 
+# -- figures -------------------------------------------------------------------------------------
+
+def _output_folder(text: str) -> Path:
+    """``--out`` as a writable folder (created), or a UsageError saying what is wrong."""
+    if not text.strip():
+        raise UsageError("--out is empty: name the folder to write to, e.g. --out figures")
+    out = Path(text)
+    if out.exists() and not out.is_dir():
+        raise UsageError(f"--out {text!r} is an existing file, not a folder: choose a folder "
+                         "(it is created if missing)")
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as err:
+        raise UsageError(f"--out {text!r}: cannot create the folder ({err.strerror or err}); "
+                         "choose a writable location") from None
+    if not os.access(out, os.W_OK | os.X_OK):
+        raise UsageError(f"--out {text!r}: the folder is not writable; choose another one")
+    return out
+
+
+def _figure_numbers(text: str | None) -> list[int] | None:
+    from .render import FIGURES
+
+    if text is None:
+        return None
+    valid = {spec.number for spec in FIGURES}
+    numbers = []
+    for item in (x.strip() for x in text.split(",")):
+        if not re.fullmatch(r"\d+", item) or int(item) not in valid:
+            raise UsageError(f"--only {text!r}: {item!r} is not a figure number; use "
+                             f"comma-separated numbers 1 … {max(valid)}, e.g. --only 9,13")
+        numbers.append(int(item))
+    return numbers
+
+
 def _figures(args: argparse.Namespace) -> int:
+    only = _figure_numbers(args.only)
+    out = _output_folder(args.out)
     from .render import render_figures
 
-    only = [int(x) for x in args.only.split(",")] if args.only else None
-    render_figures(out=args.out, only=only, fmt=args.format)
+    written = render_figures(out=out, only=only, fmt=args.format)
+    print(f"{len(written)} files written to {out}:")
+    for path in written:
+        print(f"  {path}")
     return 0
 
 
+# -- the parser ----------------------------------------------------------------------------------
+
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(prog="wedgejax", description=__doc__)
-    sub = parser.add_subparsers(dest="command", required=True)
-    p = sub.add_parser("plan", help="plan one motion and print its steps")
-    p.add_argument("--start", required=True, help="e.g. A=1:0.20,B=2:0.70 (circles from 1)")
-    p.add_argument("--goal", required=True, help="e.g. A=3:0.40,B=3:0.90")
-    p.add_argument("--circles", type=int, default=3, help="number of circles n (default 3)")
+    """The ``wedgejax`` argument parser (subcommands ``plan``, ``analyze``, ``figures``)."""
+    parser = _Parser(prog="wedgejax", description=DESCRIPTION, formatter_class=_Formatter,
+                     allow_abbrev=False)
+    parser.add_argument("--version", action="version", version=f"wedgejax {_version()}")
+    sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser,
+                                metavar="{plan,analyze,figures}")
+    common = {"formatter_class": _Formatter, "allow_abbrev": False}
+    p = sub.add_parser("plan", help="plan one motion and print its steps", **common,
+                       description="Plan one collision-free motion and print its steps.\n\n"
+                       + DESCRIPTION.split("\n\n", 1)[1])
+    p.add_argument("--start", required=True, metavar="A=c:θ,B=c:θ",
+                   help="start configuration P_i, e.g. A=1:0.20,B=2:0.70")
+    p.add_argument("--goal", required=True, metavar="A=c:θ,B=c:θ",
+                   help="goal configuration P_f, e.g. A=3:0.40,B=3:0.90")
+    p.add_argument("--circles", type=int, default=3,
+                   help=f"number of circles n of the wedge (1 … {MAX_CIRCLES})")
     p.add_argument("--route", choices=("zigzag", "shortest"), default=None,
-                   help="route policy (default: zigzag for n = 3, shortest otherwise)")
+                   help="route policy between nodes (default: zigzag for n = 3, shortest "
+                   "otherwise)")
     p.set_defaults(func=_plan)
-    a = sub.add_parser("analyze", help="measure the planner's discontinuity set, write maps")
+    a = sub.add_parser("analyze", help="measure the planner's discontinuity set, write maps",
+                       **common)
     a.add_argument("--out", required=True, help="output folder")
     a.add_argument("--resolution", type=int, default=256, help="grid points per square side")
     a.add_argument("--pairs", type=int, default=10**6, help="random pairs over X × X")
     a.add_argument("--seed", type=int, default=0)
     a.add_argument("--circles", type=int, default=3)
     a.set_defaults(func=_analyze)
-    f = sub.add_parser("figures", help="regenerate the paper's figures headlessly")
-    f.add_argument("--out", required=True, help="output folder")
-    f.add_argument("--only", default=None, help="comma-separated figure numbers, e.g. 9,13")
-    f.add_argument("--format", choices=("png", "pdf", "svg"), default="png")
+    f = sub.add_parser("figures", help="regenerate the paper's figures headlessly", **common)
+    f.add_argument("--out", required=True, help="output folder (created if missing)")
+    f.add_argument("--only", default=None,
+                   help="comma-separated figure numbers, e.g. 9,13 (default: all)")
+    f.add_argument("--format", choices=("png", "pdf", "svg"), default="png",
+                   help="file format")
     f.set_defaults(func=_figures)
     return parser
 
 
+def _unknown_options(parser: argparse.ArgumentParser, argv: list[str]) -> None:
+    """Name a misspelled option (``--strat``) before argparse reports a missing one."""
+    sub = parser._subparsers._group_actions[0].choices if parser._subparsers else {}
+    command = next((a for a in argv if not a.startswith("-")), None)
+    target = sub.get(command, parser) if command else parser
+    known = {s for action in target._actions for s in action.option_strings}
+    known |= {s for action in parser._actions for s in action.option_strings}
+    for arg in argv:
+        if arg == "--":
+            break
+        if arg.startswith("-") and not re.fullmatch(r"-\d.*", arg):
+            name = arg.split("=", 1)[0]
+            if name not in known:
+                close = difflib.get_close_matches(name, sorted(known), n=1)
+                hint = f"; did you mean {close[0]}?" if close else ""
+                where = f"wedgejax {command}" if command in sub else "wedgejax"
+                raise UsageError(f"unknown option {name} for {where}{hint} (see "
+                                 f"'{where} --help')")
+
+
 def main(argv: list[str] | None = None) -> int:
-    args = build_parser().parse_args(argv)
+    """Run the command line; returns the exit status (0 ok, 2 user error, 130 interrupted).
+
+    A user error never prints a traceback: it is one line on stderr saying what is wrong and
+    how to fix it (``WEDGEJAX_TRACEBACK=1`` re-raises, for debugging).
+    """
+    argv = list(sys.argv[1:] if argv is None else argv)
+    parser = build_parser()
+    command = "wedgejax"
     try:
+        _unknown_options(parser, argv)
+        args = parser.parse_args(argv)
+        command = f"wedgejax {args.command}"
         return args.func(args)
-    except ValueError as err:
-        print(f"wedgejax {args.command}: error: {err}", file=sys.stderr)
+    except UsageError as err:
+        print(f"{command}: error: {err}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print(f"{command}: interrupted", file=sys.stderr)
+        return 130
+    except (ValueError, TypeError, OSError, ArithmeticError, MemoryError) as err:
+        if os.environ.get("WEDGEJAX_TRACEBACK") == "1":
+            raise
+        text = " ".join(str(err).split()) or type(err).__name__
+        print(f"{command}: error: {text}", file=sys.stderr)
         return 2
 
 

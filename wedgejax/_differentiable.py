@@ -1,13 +1,13 @@
 """Differentiable length functionals of plans and sampled paths (gradient-facing API).
 
-Inside each domain of continuity (SPEC s.5) the planned path depends smoothly on the endpoints'
+Inside each domain of continuity the planned path depends smoothly on the endpoints'
 angles and on t: :func:`~wedgejax.plan`, :func:`~wedgejax.sample`, :func:`~wedgejax.path_at` and
 :func:`~wedgejax.plan_paths` compose with ``jax.grad`` with respect to the angles (and t); circle
 indices are discrete and carry no gradient. Every functional here is NaN-safe: gradients are
 finite for every valid input (``|x|`` and ``max`` at ties have finite one-sided derivatives,
 divisions are double-where guarded), and invalid plans give NaN values (failure as data).
 
-- travelled length of a plan: Σ_segments |Δθ_A| + |Δθ_B| (the planner's parameter, SPEC s.4);
+- travelled length of a plan: Σ_segments |Δθ_A| + |Δθ_B| (the planner's parameter);
 - travelled length of a sampled path: Σ_k d_Γ(a_k, a_{k+1}) + d_Γ(b_k, b_{k+1}) (each robot on
   the geodesic of Γ between consecutive samples; a lower bound of the plan's length that
   converges to it as the sampling is refined);
@@ -21,6 +21,7 @@ import functools
 
 import jax
 import jax.numpy as jnp
+import numpy as np
 
 from ._planner import Plan, plan
 from ._space import Config, gamma_distance
@@ -60,6 +61,14 @@ def time_at_unit_speed(x: Plan | Config) -> Scalar:
     return jnp.sum(jnp.max(steps, axis=-1), axis=-1)
 
 
+def _broadcast(circle, angle):
+    """Circles broadcast to the angles' shape (without a cast: dtype checks come after)."""
+    if isinstance(circle, jax.Array):
+        return jnp.broadcast_to(circle, jnp.broadcast_shapes(circle.shape, jnp.shape(angle)))
+    circle = np.asarray(circle)
+    return np.broadcast_to(circle, np.broadcast_shapes(circle.shape, np.shape(angle)))
+
+
 @functools.partial(jax.jit, static_argnames=("n_circles", "route", "cost"))
 def path_cost(start_angle: ArrayLike, goal_angle: ArrayLike, start_circle: ArrayLike,
               goal_circle: ArrayLike, n_circles: int = 3, route: str | None = None,
@@ -74,7 +83,7 @@ def path_cost(start_angle: ArrayLike, goal_angle: ArrayLike, start_circle: Array
     if cost not in COSTS:
         raise ValueError(f"cost must be one of {COSTS}, got {cost!r}")
     dtype = jnp.result_type(start_angle, goal_angle, float)
-    start = Config.of(start_circle, start_angle, dtype)
-    goal = Config.of(goal_circle, goal_angle, dtype)
+    start = Config.of(_broadcast(start_circle, start_angle), start_angle, dtype)
+    goal = Config.of(_broadcast(goal_circle, goal_angle), goal_angle, dtype)
     p = plan(start, goal, n_circles=n_circles, route=route)
     return plan_length(p) if cost == "length" else time_at_unit_speed(p)

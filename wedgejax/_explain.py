@@ -1,4 +1,8 @@
-"""The plan in words, as in the paper's algorithm in the physical space (paper s.6.2)."""
+"""The plan in words, as in the paper's algorithm in the physical space (paper s.6.2).
+
+Circles are numbered from 1 and angles are fractions of a turn, printed with 6 significant
+digits, or more where 6 would make a move's two ends read alike.
+"""
 
 from __future__ import annotations
 
@@ -6,35 +10,78 @@ import numpy as np
 
 from ._network import network
 from ._planner import STEP_NAMES, Plan
-from ._space import Status
+from ._status import Status, message
 
 __all__ = ["explain", "describe_point", "DOMAIN_NAMES"]
 
 DOMAIN_NAMES = ("U", "V", "W")
+"""Names of the domains of continuity 0, 1, 2 (written U', V', W' in text)."""
+
 STATE_NAMES = ("a node", "a cross state", "a diagonal state")
 
 
-def describe_point(angle: float) -> str:
-    """"the vertex", "the pole" or "θ = 0.25" for a point on a circle."""
+def describe_point(angle: float, digits: int = 6) -> str:
+    """``"the vertex"``, ``"the pole"`` or ``"θ = 0.25"`` for an angle (a fraction of a turn).
+
+    Args:
+        angle: the angle; θ = 1 (v reached from above) is the vertex.
+        digits: significant digits of a generic angle.
+
+    Returns:
+        The description.
+    """
     angle = float(angle) % 1.0
     if angle == 0.0:
         return "the vertex"
     if angle == 0.5:
         return "the pole"
-    return f"θ = {angle:.4g}"
+    return f"θ = {angle:.{digits}g}"
+
+
+def _ends(a: float, b: float) -> tuple[str, str]:
+    """Both ends of a move, with the fewest digits (≥ 6) that tell them apart."""
+    for digits in range(6, 18):
+        ends = describe_point(a, digits), describe_point(b, digits)
+        if ends[0] != ends[1]:
+            return ends
+    return describe_point(a, 17), describe_point(b, 17)
+
+
+def _move(step: int, circle, start, end) -> str | None:
+    delta = end - start
+    parts = []
+    for r in (r for r in range(2) if delta[r] != 0):
+        way = "counterclockwise" if delta[r] > 0 else "clockwise"
+        a, b = _ends(start[r], end[r])
+        if a == b:                      # a whole turn (never planned) reads as one
+            b = f"{b} (a whole turn)"
+        parts.append(f"robot {'AB'[r]} moves {way} on circle {circle[r] + 1} from {a} to {b}")
+    return f"{STEP_NAMES[step]} step: " + " while ".join(parts) if parts else None
 
 
 def explain(p: Plan) -> list[str]:
     """One sentence per moving segment of a single (unbatched) plan, numbered by step.
 
-    Circles are numbered from 1 as in the paper. Raises ``ValueError`` for a batched plan or an
-    invalid one.
+    For n ≥ 2 a first line names the states of r(P_i), r(P_f) and their chain nodes. A plan
+    in which nothing moves ends with the line "the robots stay where they are (P_i = P_f)".
+
+    Args:
+        p: a plan of batch shape ``()``.
+
+    Returns:
+        The sentences, circles numbered from 1.
+
+    Raises:
+        TypeError: ``p`` is not a Plan.
+        ValueError: a batched plan, or an invalid one (its status message).
     """
+    if not isinstance(p, Plan):
+        raise TypeError(f"explain takes a wedgejax.Plan, got {type(p).__name__}")
     if p.shape:
         raise ValueError(f"explain takes a single plan; index the batch first (shape {p.shape})")
     code = int(p.status)
     if code != Status.OK:
-        raise ValueError(f"invalid plan: {Status.MESSAGES[code]}")
+        raise ValueError(f"invalid plan: {message(code)}")
     circle, start, end = np.asarray(p.circle), np.asarray(p.start), np.asarray(p.end)
     step = np.asarray(p.step)
     lines = []
@@ -44,17 +91,8 @@ def explain(p: Plan) -> list[str]:
         si, sf = (STATE_NAMES[int(k)] for k in np.asarray(p.states))
         lines.append(f"r(P_i) is {si}, chain node CN_i = {ni}; "
                      f"r(P_f) is {sf}, chain node CN_f = {nf}")
-    for k in range(len(step)):
-        delta = end[k] - start[k]
-        movers = [r for r in range(2) if delta[r] != 0]
-        if not movers:
-            continue
-        parts = []
-        for r in movers:
-            way = "counterclockwise" if delta[r] > 0 else "clockwise"
-            parts.append(f"robot {'AB'[r]} moves {way} on circle {circle[k, r] + 1} "
-                         f"from {describe_point(start[k, r])} to {describe_point(end[k, r])}")
-        lines.append(f"{STEP_NAMES[step[k]]} step: " + (" while ".join(parts)))
-    if len(lines) <= 1:
-        lines.append("the robots stay where they are (P_i = P_f)")
-    return lines
+    moves = [m for k in range(len(step))
+             if (m := _move(int(step[k]), circle[k], start[k], end[k])) is not None]
+    if not moves:
+        moves.append("the robots stay where they are (P_i = P_f)")
+    return lines + moves

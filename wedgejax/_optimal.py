@@ -1,7 +1,7 @@
 """Reference shortest collision-free paths in X by graph search (Dijkstra on a fine grid).
 
 Metric: travelled length |Δθ_A| + |Δθ_B| (each robot's arc length on Γ, summed), the planner's
-metric (SPEC s.4). The discretization Γ_R of Γ has the vertex v and the points (c, q/R),
+metric. The discretization Γ_R of Γ has the vertex v and the points (c, q/R),
 q = 1 … R−1, of every circle c; its edges join neighbours on a circle (v is the neighbour of q = 1
 and q = R−1 of every circle, the identifications at θ = 0 / 1 where a robot may switch circle).
 The graph on X:
@@ -15,7 +15,7 @@ The graph on X:
 
 The exact endpoints are joined to the 4 grid corners of their cell (each robot to either end of
 the edge of Γ_R it lies on), and to each other by one geodesic piece, wherever that straight move
-is collision-free (checked exactly by :func:`~wedgejax._refine.path_clearance`). Every edge is
+is collision-free (checked exactly by :func:`~wedgejax._geometry.path_clearance`). Every edge is
 therefore a collision-free path in X: ``optimal_length`` is the length of a real path, never
 below the infimum L* of the lengths of paths from P_i to P_f.
 
@@ -42,7 +42,7 @@ import scipy.sparse as sp
 from scipy.sparse.csgraph import dijkstra
 
 from ._differentiable import travelled_length
-from ._refine import is_regular, path_clearance
+from ._geometry import is_regular, path_clearance
 from ._space import Config, validate
 from ._types import Array, ArrayLike
 

@@ -1,4 +1,4 @@
-"""The planner (SPEC s.4, paper s.6): retract, move to a node, follow a route, reverse.
+"""The planner (paper s.6): retract, move to a node, follow a route, reverse.
 
 A plan is a fixed-size list of ``S = 4 + L`` segments (``L`` = the longest route of the policy;
 15 segments for the paper's zigzag with n = 3):
@@ -36,8 +36,10 @@ import numpy as np
 
 from ._jit import is_concrete, jit
 from ._network import CROSS, DIAGONAL, NODE, ROUTES, classify, network, routes
-from ._retract import retract, same_circle
-from ._space import Config, Status, safe_divide, status, validate
+from ._retract import retract_unchecked as retract
+from ._retract import same_circle
+from ._space import Config, as_config, as_float, safe_divide, status, validate
+from ._status import Status, error_if, raise_on_failure
 from ._types import Array, Bool, Float, Int
 
 __all__ = [
@@ -124,22 +126,13 @@ def _check_static(n_circles: int, route: str | None) -> str:
     return route
 
 
-def _as_config(cfg, name: str) -> Config:
-    if not isinstance(cfg, Config):
-        raise TypeError(f"{name} must be a wedgejax.Config, got {type(cfg).__name__}")
-    angle = jnp.asarray(cfg.angle)
-    if not jnp.issubdtype(angle.dtype, jnp.floating):
-        angle = angle.astype(jnp.result_type(float))
-    return Config(jnp.asarray(cfg.circle, jnp.int32), angle)
-
-
 def _prepare(start, goal, n_circles, route, check):
     """Shared front of the public entry points: static checks, eager validation, broadcast."""
     route = _check_static(n_circles, route)
-    start, goal = _as_config(start, "start"), _as_config(goal, "goal")
     if check and is_concrete(start, goal):
-        validate(start, n_circles, "start")
-        validate(goal, n_circles, "goal")
+        start, goal = validate(start, n_circles, "start"), validate(goal, n_circles, "goal")
+    else:
+        start, goal = as_config(start, "start"), as_config(goal, "goal")
     batch = jnp.broadcast_shapes(start.shape, goal.shape)
     dtype = jnp.result_type(start.angle.dtype, goal.angle.dtype)
 
@@ -148,6 +141,16 @@ def _prepare(start, goal, n_circles, route, check):
                       jnp.broadcast_to(c.angle.astype(dtype), (*batch, 2)))
 
     return bcast(start), bcast(goal), int(n_circles), route
+
+
+def _eager_throw(start: Config, goal: Config, n_circles: int, what: str) -> bool:
+    """``throw`` for the kernel: on concrete input raise here (a plain ValueError) and compile
+    no callback; under a trace let the kernel raise at run time."""
+    if not is_concrete(start, goal):
+        return True
+    code = np.maximum(np.asarray(status(start, n_circles)), np.asarray(status(goal, n_circles)))
+    raise_on_failure(code, what)
+    return False
 
 
 # -- building the segment list -------------------------------------------------------------------
@@ -264,8 +267,11 @@ def _segments(start: Config, goal: Config, n_circles: int, route: str):
     return [*head, *main, *tail], states, nodes, code
 
 
-def _plan_impl(start: Config, goal: Config, n_circles: int, route: str) -> Plan:
+def _plan_impl(start: Config, goal: Config, n_circles: int, route: str,
+               throw: bool = False) -> Plan:
     segments, states, nodes, code = _segments(start, goal, n_circles, route)
+    if throw:
+        error_if(code, "plan")
     circle, seg_start, seg_end = (jnp.stack(x, -2) for x in zip(*segments, strict=True))
     steps = np.array([PRELIMINARY, FIRST, *([MAIN] * (len(segments) - 4)), THIRD, FINAL],
                      np.int32)
@@ -283,24 +289,43 @@ def _plan_impl(start: Config, goal: Config, n_circles: int, route: str) -> Plan:
     )
 
 
-_plan_jit = jit(_plan_impl, static_argnames=("n_circles", "route"))
+_plan_jit = jit(_plan_impl, static_argnames=("n_circles", "route", "throw"))
 
 
 def plan(start: Config, goal: Config, n_circles: int = 3, route: str | None = None, *,
-         check: bool = True) -> Plan:
+         check: bool = True, throw: bool = False) -> Plan:
     """Plan collision-free paths from ``start`` to ``goal`` (batched, jit-compiled).
 
+    Angles are fractions of a turn (θ ∈ [0, 1), θ = 0 the vertex, θ = ½ the pole); circles are
+    0-based indices. The path retracts P_i onto the network, moves to a node, follows the
+    route to the node of P_f and reverses P_f's first two steps.
+
     Args:
-        start, goal: configurations P_i, P_f; batch shapes broadcast together.
-        n_circles: number of circles of the wedge (static).
+        start: configurations P_i ``(*batch_i, 2)``.
+        goal: configurations P_f ``(*batch_f, 2)``; the batch shapes broadcast together.
+        n_circles: number of circles of the wedge (static), ≥ 1.
         route: route policy between nodes, ``"zigzag"`` or ``"shortest"`` (static); default
             :func:`default_route`.
-        check: validate concrete inputs eagerly and raise ``ValueError`` naming the offending
-            batch index. Under ``jit``/``vmap`` inputs are traced and invalid pairs instead give
-            a plan with ``status != 0`` (see :class:`Plan`).
+        check: validate concrete inputs eagerly. Under ``jit``/``vmap`` inputs are traced and
+            an invalid pair instead gives a plan with ``status != 0`` and NaN angles.
+        throw: also raise at run time, inside ``jit`` too, when some pair is invalid
+            (:func:`~wedgejax._status.error_if`; under ``jit`` JAX reports it as its runtime
+            error carrying the message).
+
+    Returns:
+        A :class:`Plan` of batch shape ``broadcast(batch_i, batch_f)`` with ``S`` segments
+        (``S = 15`` for the zigzag with n = 3); ``plan.status`` holds a :class:`Status` code
+        per pair.
+
+    Raises:
+        TypeError: an argument that is not a Config, or a wrong dtype (circles must be
+            integers, angles floats).
+        ValueError: (eagerly, with ``check``) an invalid configuration, naming its batch
+            index; a bad ``n_circles`` or ``route``; shapes that do not broadcast.
     """
     start, goal, n_circles, route = _prepare(start, goal, n_circles, route, check)
-    return _plan_jit(start, goal, n_circles=n_circles, route=route)
+    throw = _eager_throw(start, goal, n_circles, "plan") if throw else False
+    return _plan_jit(start, goal, n_circles=n_circles, route=route, throw=throw)
 
 
 # -- sampling by travelled length ----------------------------------------------------------------
@@ -375,45 +400,115 @@ def _evaluate(p: Plan, t: Float[Array, "*batch K"]) -> Config:
 
 
 @jit(static_argnames=("num_samples",))
-def sample(p: Plan, num_samples: int = 129) -> Config:
-    """Sample each path at t = k/(num_samples − 1), t ∈ [0, 1] by travelled length.
-
-    Returns a :class:`Config` of shape ``(*batch, num_samples, 2)``; invalid plans give NaN
-    angles and circle −1. A path of length 0 is constant.
-    """
+def _sample_jit(p: Plan, num_samples: int) -> Config:
     return _evaluate(p, _times(num_samples, p.start.dtype))
 
 
+def _check_plan(p, name: str = "p") -> None:
+    if not isinstance(p, Plan):
+        raise TypeError(f"{name} must be a wedgejax.Plan (from wedgejax.plan), got "
+                        f"{type(p).__name__}")
+
+
+def sample(p: Plan, num_samples: int = 129) -> Config:
+    """Sample each path at t = k/(num_samples − 1), t ∈ [0, 1] by travelled length.
+
+    Args:
+        p: plans of batch shape ``(*batch,)`` (from :func:`plan`).
+        num_samples: samples per path K ≥ 2 (static).
+
+    Returns:
+        Config ``(*batch, K, 2)``; a path of length 0 is constant. An invalid plan gives NaN
+        angles and circle −1.
+
+    Raises:
+        TypeError: ``p`` is not a Plan.
+        ValueError: ``num_samples < 2``.
+    """
+    _check_plan(p)
+    _check_num_samples(num_samples)
+    return _sample_jit(p, num_samples=int(num_samples))
+
+
 @jit
+def _path_at_jit(p: Plan, t) -> Config:
+    t = jnp.broadcast_to(t, p.shape)
+    c = _evaluate(p, t[..., None])
+    bad = ~((t >= 0) & (t <= 1))[..., None]                          # NaN fails both
+    return Config(jnp.where(bad, -1, c.circle[..., 0, :]), jnp.where(bad, jnp.nan,
+                                                                     c.angle[..., 0, :]))
+
+
 def path_at(p: Plan, t: Float[Array, "*batch"] | float) -> Config:
-    """The path's position at parameter ``t`` ∈ [0, 1] (broadcast against the plan's batch).
+    """The path's position at parameter ``t`` ∈ [0, 1] of travelled length.
 
     Differentiable in ``t`` and in the plan's angles.
+
+    Args:
+        p: plans of batch shape ``(*batch,)``.
+        t: parameters, broadcast against ``(*batch,)``; Python numbers or a float array.
+
+    Returns:
+        Config ``(*batch, 2)``. Where ``t`` is NaN or outside [0, 1] (under ``jit``, where
+        nothing can raise) or the plan is invalid: NaN angles and circle −1.
+
+    Raises:
+        TypeError: ``p`` is not a Plan, or ``t`` is not a float.
+        ValueError: (eagerly) ``t`` NaN or outside [0, 1], or not broadcastable.
     """
-    t = jnp.broadcast_to(jnp.asarray(t, p.start.dtype), p.shape)
-    c = _evaluate(p, t[..., None])
-    return Config(c.circle[..., 0, :], c.angle[..., 0, :])
+    _check_plan(p)
+    t = as_float(t, "t", p.start.dtype)
+    if is_concrete(t):
+        values = np.asarray(t)
+        bad = ~((values >= 0) & (values <= 1))
+        if bad.any():
+            first = values.reshape(-1)[np.flatnonzero(bad.reshape(-1))[0]]
+            raise ValueError(f"t must be in [0, 1] (the fraction of the path's length), got "
+                             f"{first:.6g}")
+    return _path_at_jit(p, t)
 
 
 def plan_paths(start: Config, goal: Config, num_samples: int = 129, n_circles: int = 3,
-               route: str | None = None, *, check: bool = True) -> Config:
-    """The planned paths sampled at t = k/(num_samples − 1): Config ``(*batch, num_samples, 2)``.
+               route: str | None = None, *, check: bool = True, throw: bool = False
+               ) -> Config:
+    """The planned paths sampled at t = k/(num_samples − 1), in one kernel.
 
-    Same arguments and failure behaviour as :func:`plan` and :func:`sample`.
+    Equal to ``sample(plan(start, goal, …), num_samples)``.
+
+    Args:
+        start: configurations P_i ``(*batch_i, 2)``.
+        goal: configurations P_f ``(*batch_f, 2)``, broadcast against ``start``.
+        num_samples: samples per path K ≥ 2 (static).
+        n_circles: number of circles (static).
+        route: ``"zigzag"`` or ``"shortest"`` (static); default :func:`default_route`.
+        check: validate concrete inputs eagerly (as :func:`plan`).
+        throw: raise at run time, inside ``jit`` too, when some pair is invalid.
+
+    Returns:
+        Config ``(*batch, K, 2)``; an invalid pair gives NaN angles and circle −1.
+
+    Raises:
+        TypeError: a wrong argument type or dtype.
+        ValueError: an invalid configuration (eagerly, with ``check``), ``num_samples < 2``,
+            a bad ``n_circles`` or ``route``.
     """
+    _check_num_samples(num_samples)
     start, goal, n_circles, route = _prepare(start, goal, n_circles, route, check)
-    return _plan_paths_jit(start, goal, num_samples=num_samples, n_circles=n_circles,
-                           route=route)
+    throw = _eager_throw(start, goal, n_circles, "plan_paths") if throw else False
+    return _plan_paths_jit(start, goal, num_samples=int(num_samples), n_circles=n_circles,
+                           route=route, throw=throw)
 
 
-def _plan_paths_impl(start, goal, num_samples, n_circles, route):
+def _plan_paths_impl(start, goal, num_samples, n_circles, route, throw=False):
     t = _times(num_samples, start.angle.dtype)
     segments, _, _, code = _segments(start, goal, n_circles, route)
+    if throw:
+        error_if(code, "plan_paths")
     return _evaluate_segments(segments, code == Status.OK, t)
 
 
 _STATIC = ("num_samples", "n_circles", "route")
-_plan_paths_jit = jit(_plan_paths_impl, static_argnames=_STATIC)
+_plan_paths_jit = jit(_plan_paths_impl, static_argnames=(*_STATIC, "throw"))
 
 
 @jit(static_argnames=_STATIC, donate_argnames="out", keep_unused=True)
@@ -480,16 +575,37 @@ def _chunks(arrays, chunk, num_samples, n_circles, route) -> Iterator[Config]:
         yield Config(np.asarray(out.circle)[:n], np.asarray(out.angle)[:n])
 
 
-# -- domains of continuity (SPEC s.5) ------------------------------------------------------------
+# -- domains of continuity --------------------------------------------------------------------
 
 def _node_point(cfg: Config, n_circles: int):
     state, _, _ = classify(retract(cfg), same_circle(cfg), n_circles)
     return state == NODE
 
 
-def is_node_point(cfg: Config, n_circles: int = 3) -> Bool[Array, "*batch"]:
-    """True where r(P) is a node: one robot at v, or different circles with α = β > 0."""
-    return jax.jit(_node_point, static_argnames="n_circles")(cfg, n_circles=n_circles)
+@functools.partial(jax.jit, static_argnames=("n_circles",))
+def _node_point_jit(cfg: Config, n_circles: int):
+    return _node_point(cfg, n_circles) & (status(cfg, n_circles) == Status.OK)
+
+
+def is_node_point(cfg: Config, n_circles: int = 3, *, check: bool = True
+                  ) -> Bool[Array, "*batch"]:
+    """True where r(P) is a node: one robot at v, or different circles with α = β > 0.
+
+    Args:
+        cfg: configurations ``(*batch, 2)``.
+        n_circles: number of circles (static).
+        check: validate concrete input eagerly.
+
+    Returns:
+        bool ``(*batch,)``; False for an invalid configuration (under ``jit``).
+
+    Raises:
+        TypeError: not a Config, or a wrong dtype.
+        ValueError: (eagerly, with ``check``) an invalid configuration; a bad ``n_circles``.
+    """
+    _check_static(n_circles, None)
+    cfg = validate(cfg, n_circles) if check and is_concrete(cfg) else as_config(cfg, "cfg")
+    return _node_point_jit(cfg, n_circles=int(n_circles))
 
 
 @functools.partial(jax.jit, static_argnames=("n_circles",))
@@ -508,8 +624,20 @@ def domain(start: Config, goal: Config, n_circles: int = 3, *, check: bool = Tru
     """The domain of continuity of each pair: 0 = U', 1 = V', 2 = W' (paper s.6; n ≥ 2).
 
     U' = neither P_i nor P_f is a node point, V' = exactly one is, W' = both are. For n = 1 the
-    two domains are 0 = r(P_i), r(P_f) not antipodal on D(1), 1 = antipodal. Invalid pairs give
-    −1 inside ``jit``; eager calls raise ``ValueError``.
+    two domains are 0 = r(P_i), r(P_f) not antipodal on D(1), 1 = antipodal.
+
+    Args:
+        start: configurations P_i ``(*batch_i, 2)``.
+        goal: configurations P_f, broadcast against ``start``.
+        n_circles: number of circles (static).
+        check: validate concrete inputs eagerly.
+
+    Returns:
+        int32 ``(*batch,)``: the domain, −1 for an invalid pair (under ``jit``).
+
+    Raises:
+        TypeError: not a Config, or a wrong dtype.
+        ValueError: (eagerly, with ``check``) an invalid configuration; a bad ``n_circles``.
     """
     start, goal, n_circles, _ = _prepare(start, goal, n_circles, None, check)
     return _domain_jit(start, goal, n_circles=n_circles)

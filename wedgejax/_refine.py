@@ -55,27 +55,17 @@ import numpy as np
 import optax
 
 from ._differentiable import travelled_length
-from ._space import Config, Status, safe_divide, status
+from ._geometry import _piece_clearance, _signed_parts, is_regular, lift, path_clearance
+from ._space import Config, as_config, status
+from ._status import Status
 from ._types import Array, Float, Int
 
-__all__ = ["Refined", "RefineStatus", "refine", "path_clearance", "is_regular", "lift", "Lift"]
+__all__ = ["Refined", "RefineStatus", "refine"]
 
 
-class RefineStatus:
-    """Per-path outcome of :func:`refine` (failure as data)."""
-
-    CONVERGED = 0
-    MAX_STEPS = 1
-    KEPT_INPUT = 2
-    INVALID_INPUT = 3
-
-    MESSAGES = {
-        CONVERGED: "converged: the objective stopped decreasing",
-        MAX_STEPS: "stopped at max_steps",
-        KEPT_INPUT: "no shorter collision-free path found; the input is returned",
-        INVALID_INPUT: "input path invalid (NaN, out of range, colliding, or a robot's geodesic "
-                       "between two samples ambiguous: 1/2 long); the input is returned",
-    }
+RefineStatus = Status
+"""The outcome codes of :func:`refine`, members of the one :class:`~wedgejax.Status` model:
+``CONVERGED`` (0), ``MAX_STEPS``, ``KEPT_INPUT``, ``INVALID_INPUT``."""
 
 
 @jax.tree_util.register_dataclass
@@ -89,7 +79,8 @@ class Refined:
         initial_length: travelled length of each input.
         clearance: min separation over all pieces of the result (exact, > 0 for a valid input).
         steps: optimizer steps run.
-        status: :class:`RefineStatus` code.
+        status: :class:`~wedgejax.Status` code (``CONVERGED`` = 0, ``MAX_STEPS``,
+            ``KEPT_INPUT``, ``INVALID_INPUT``).
     """
 
     paths: Config
@@ -98,103 +89,6 @@ class Refined:
     clearance: Float[Array, "*batch"]
     steps: Int[Array, "*batch"]
     status: Int[Array, "*batch"]
-
-
-class Lift(NamedTuple):
-    """Lifted coordinates of a sample list (see the module docstring).
-
-    u: ``(*b, K, 2)`` with u ≡ θ (mod 1); circle: ``(*b, K, 2)`` labels; via: ``(*b, K−1, 2)`` the
-    integer m_k (lifted v) of a switching piece; switch: ``(*b, K−1, 2)`` the labels differ.
-    """
-
-    u: Array
-    circle: Array
-    via: Array
-    switch: Array
-
-
-def _wrap(x: Array) -> Array:
-    """x − round(x) ∈ [−½, ½]: signed distance from x to the nearest integer."""
-    return x - jnp.round(x)
-
-
-def lift(paths: Config) -> Lift:
-    """Lift a sample list: geodesic increments, a switching robot through the nearest v.
-
-    Same label: u_{k+1} = u_k + w(θ_{k+1} − θ_k); labels differ: m_k = u_k − w(θ_k),
-    u_{k+1} = m_k + w(θ_{k+1}), with w(x) = x − round(x). So u_0 = θ_0 and u is a cumulative sum.
-    """
-    theta, circle = paths.angle, paths.circle
-    switch = circle[..., 1:, :] != circle[..., :-1, :]
-    w0, w1 = _wrap(theta[..., :-1, :]), _wrap(theta[..., 1:, :])
-    step = jnp.where(switch, w1 - w0, _wrap(theta[..., 1:, :] - theta[..., :-1, :]))
-    u = jnp.concatenate([theta[..., :1, :], theta[..., :1, :] + jnp.cumsum(step, axis=-2)], -2)
-    via = jnp.round(u[..., :-1, :] - w0)                    # an integer up to rounding of u
-    return Lift(u, circle, via, switch)
-
-
-def _signed_parts(lf: Lift) -> tuple[Array, Array]:
-    """Signed lifted displacement of each robot's parts (first, second): ``(*b, K−1, 2)``."""
-    u0, u1 = lf.u[..., :-1, :], lf.u[..., 1:, :]
-    q0 = jnp.where(lf.switch, lf.via - u0, u1 - u0)
-    q1 = jnp.where(lf.switch, u1 - lf.via, 0.0)
-    return q0, q1
-
-
-def _parts(lf: Lift) -> tuple[Array, Array]:
-    """Part lengths (first, second) of each robot's piece: ``(*b, K−1, 2)`` each."""
-    q0, q1 = _signed_parts(lf)
-    return jnp.abs(q0), jnp.abs(q1)
-
-
-def _piece_clearance(lf: Lift) -> Float[Array, "*b P"]:
-    """Exact minimum separation over each piece (module docstring): ``(*b, K−1)``."""
-    u0, u1 = lf.u[..., :-1, :], lf.u[..., 1:, :]
-    c0, c1 = lf.circle[..., :-1, :], lf.circle[..., 1:, :]
-    p0, p1 = _parts(lf)
-    ell = p0 + p1
-    # Each robot is at v at most once inside a piece: a switching robot at s = p0/ℓ, a robot on
-    # one circle where u passes the integer nearest its midpoint (its part is at most ½ long).
-    s_switch = safe_divide(p0, ell)
-    s_cross = safe_divide(jnp.round(0.5 * (u0 + u1)) - u0, u1 - u0)
-    crosses = (s_cross >= 0) & (s_cross <= 1)
-    s_v = jnp.where(lf.switch, s_switch, jnp.where(crosses, s_cross, 0.0))
-    lo, hi = jnp.min(s_v, axis=-1), jnp.max(s_v, axis=-1)
-    events = jnp.stack([jnp.zeros_like(lo), lo, hi, jnp.ones_like(lo)], -1)   # (*b, P, 4)
-    mids = 0.5 * (events[..., :-1] + events[..., 1:])
-
-    def robot(r: int) -> tuple[Array, Array]:
-        """Lifted coordinate at the events and circle on the sub-intervals of robot r."""
-        a, b, m, q0 = u0[..., r, None], u1[..., r, None], lf.via[..., r, None], p0[..., r, None]
-        sw, first, second = lf.switch[..., r, None], c0[..., r, None], c1[..., r, None]
-        d = events * ell[..., r, None]
-        bent = jnp.where(d <= q0, a + jnp.sign(m - a) * d, m + jnp.sign(b - m) * (d - q0))
-        lifted = jnp.where(sw, bent, a + events * (b - a))
-        circle = jnp.where(sw & (mids > s_switch[..., r, None]), second, first)
-        return lifted, circle
-
-    (ua, ca), (ub, cb) = robot(0), robot(1)
-    gap = ua - ub
-    # Circles at the events: the sub-interval's circle after it (the last: before it); a robot
-    # at v has both, and both separation formulas agree there.
-    same = jnp.concatenate([ca == cb, (ca == cb)[..., -1:]], -1)
-    sep = jnp.where(same, jnp.abs(_wrap(gap)), jnp.abs(_wrap(ua)) + jnp.abs(_wrap(ub)))
-    passes = (ca == cb) & (jnp.floor(gap[..., :-1]) != jnp.floor(gap[..., 1:]))
-    return jnp.where(jnp.any(passes, axis=-1), 0.0, jnp.min(sep, axis=-1))
-
-
-def path_clearance(paths: Config) -> Float[Array, "*batch P"]:
-    """Exact minimum separation of A and B over each piece of a sample list: ``(*batch, K−1)``.
-
-    Pieces are geodesic on Γ for each robot (module docstring); 0 where a piece collides.
-    """
-    return _piece_clearance(lift(paths))
-
-
-def is_regular(paths: Config) -> Array:
-    """True where every robot's every part is shorter than ½ (geodesics unique): ``(*batch,)``."""
-    p0, p1 = _parts(lift(paths))
-    return jnp.all(jnp.maximum(p0, p1) < 0.5, axis=(-2, -1))
 
 
 # -- the optimizer -------------------------------------------------------------------------------
@@ -291,9 +185,9 @@ def _refine_one(paths: Config, max_steps: int, learning_rate, smoothing, margin,
     len_in, len_out = travelled_length(paths), travelled_length(out)
     clear_out = jnp.min(path_clearance(out))
     accept = valid & found & (len_out < shorter) & (clear_out > 0) & is_regular(out)
-    code = jnp.where(state.converged, RefineStatus.CONVERGED, RefineStatus.MAX_STEPS)
-    code = jnp.where(accept, code, RefineStatus.KEPT_INPUT)
-    code = jnp.where(valid, code, RefineStatus.INVALID_INPUT)
+    code = jnp.where(state.converged, Status.CONVERGED, Status.MAX_STEPS)
+    code = jnp.where(accept, code, Status.KEPT_INPUT)
+    code = jnp.where(valid, code, Status.INVALID_INPUT)
     return Refined(
         paths=Config(paths.circle, jnp.where(accept, out.angle, paths.angle)),
         length=jnp.where(accept, len_out, len_in),
@@ -331,17 +225,12 @@ def refine(paths: Config, *, max_steps: int = 1000, learning_rate: float = 0.03,
     A path that is already shortest (within rounding) comes back as ``KEPT_INPUT``, an invalid
     one unchanged as ``INVALID_INPUT``; the result is never longer than the input.
     """
-    if not isinstance(paths, Config):
-        raise TypeError(f"paths must be a wedgejax.Config, got {type(paths).__name__}")
-    angle = jnp.asarray(paths.angle)
-    if angle.ndim < 2 or angle.shape[-1] != 2 or jnp.shape(paths.circle) != angle.shape:
-        raise ValueError(f"paths must have shape (..., K, 2), got {angle.shape}")
-    if angle.shape[-2] < 3:
+    paths = as_config(paths, "paths")
+    if paths.angle.ndim < 2:
+        raise ValueError(f"paths must have shape (..., K, 2), got {paths.angle.shape}")
+    if paths.angle.shape[-2] < 3:
         raise ValueError(f"paths need K >= 3 samples (an interior one to move), got "
-                         f"{angle.shape[-2]}")
-    if not jnp.issubdtype(angle.dtype, jnp.floating):
-        angle = angle.astype(jnp.result_type(float))
-    paths = Config(jnp.asarray(paths.circle, jnp.int32), angle)
+                         f"{paths.angle.shape[-2]}")
     return _refine_jit(paths, max_steps=int(max_steps), learning_rate=learning_rate,
                        smoothing=smoothing, margin=margin, tol=tol, patience=int(patience),
                        n_circles=int(n_circles))

@@ -1,4 +1,4 @@
-"""The deformation retraction H : X × [0, 1] → X onto the network N (SPEC s.2, paper s.4.1).
+"""The deformation retraction H : X × [0, 1] → X onto the network N (paper s.4.1).
 
 Each robot keeps its circle and its side of the vertex; both distances to the vertex are scaled
 by one common factor ``(1 − t) + t·λ``:
@@ -15,10 +15,12 @@ from __future__ import annotations
 
 import jax.numpy as jnp
 
-from ._space import Config, safe_divide, vertex_distance
+from ._jit import is_concrete
+from ._space import Config, as_config, safe_divide, status, validate, vertex_distance
+from ._status import Status
 from ._types import Array, Bool, Float
 
-__all__ = ["homotopy", "retract", "same_circle"]
+__all__ = ["homotopy", "retract"]
 
 
 def same_circle(cfg: Config) -> Bool[Array, "*batch"]:
@@ -60,11 +62,8 @@ def _side(dist, first, dtype):
     return jnp.where(first, dist, jnp.minimum(1.0 - dist, _below_one(dtype)))
 
 
-def homotopy(cfg: Config, t: Float[Array, "*batch"] | float) -> Config:
-    """H_t(P): scale both distances to the vertex by ``(1 − t) + t·λ``; H_0 = id, H_1 = r.
-
-    ``t`` broadcasts against the batch shape of ``cfg``. Pure and traceable (no validation).
-    """
+def homotopy_unchecked(cfg: Config, t) -> Config:
+    """:func:`homotopy` without validation or masking (the formula itself, for any input)."""
     dtype = cfg.angle.dtype
     alpha, beta, lam, a_first, b_first = _arms(cfg)
     scale = (1.0 - t) + t * lam
@@ -75,8 +74,8 @@ def homotopy(cfg: Config, t: Float[Array, "*batch"] | float) -> Config:
     return Config(circle=circle, angle=angle)
 
 
-def retract(cfg: Config) -> Config:
-    """r(P) = H_1(P) ∈ N, snapped exactly onto N (SPEC s.2 "Numerics").
+def retract_unchecked(cfg: Config) -> Config:
+    """:func:`retract` without validation or masking (the formula itself, for any input).
 
     Different circles: the farther robot exactly at θ = ½. Same circle: B exactly at θ_A ± ½,
     unless rounding would put it on v (within an ulp of a j-point preimage), where it keeps its
@@ -96,3 +95,70 @@ def retract(cfg: Config) -> Config:
     tb = jnp.where(snap, antipode, tb)
     angle = jnp.stack([ta, tb], axis=-1).astype(dtype)
     return Config(circle=cfg.circle, angle=angle)
+
+
+def _checked(cfg, n_circles, check: bool):
+    """(config, status) of a public argument: validated eagerly, else converted."""
+    if check and is_concrete(cfg):
+        cfg = validate(cfg, n_circles, "cfg")
+    else:
+        cfg = as_config(cfg, "cfg")
+    return cfg, status(cfg, n_circles)
+
+
+def _mask(out: Config, code) -> Config:
+    """Circle −1 and NaN angles where ``code`` is not OK (the failure value inside jit)."""
+    bad = (code != Status.OK)[..., None]
+    return Config(jnp.where(bad, -1, out.circle), jnp.where(bad, jnp.nan, out.angle))
+
+
+def homotopy(cfg: Config, t: Float[Array, "*batch"] | float, n_circles: int | None = None, *,
+             check: bool = True) -> Config:
+    """H_t(P): both distances to the vertex scaled by ``(1 − t) + t·λ``; H_0 = id, H_1 = r.
+
+    Args:
+        cfg: configurations ``(*batch, 2)``.
+        t: homotopy time in [0, 1], broadcast against the batch shape.
+        n_circles: number of circles for the circle-range check (``None``: circles ≥ 0).
+        check: validate concrete input eagerly. With ``check=False`` nothing is validated or
+            masked: the formula is evaluated as it is, for any input.
+
+    Returns:
+        Config ``(*broadcast(batch, t), 2)``; circle −1 and NaN angles for an invalid
+        configuration (under ``jit``, where nothing can raise).
+
+    Raises:
+        TypeError: not a Config, or a wrong dtype (eagerly).
+        ValueError: an invalid configuration (eagerly), naming the first bad batch index.
+    """
+    if not check:
+        return homotopy_unchecked(cfg, t)
+    cfg, code = _checked(cfg, n_circles, check)
+    out = homotopy_unchecked(cfg, t)
+    return _mask(out, jnp.broadcast_to(code, out.shape))
+
+
+def retract(cfg: Config, n_circles: int | None = None, *, check: bool = True) -> Config:
+    """r(P) = H_1(P) ∈ N, snapped exactly onto the network.
+
+    Different circles: the farther robot exactly at θ = ½. Same circle: B exactly at θ_A ± ½,
+    unless rounding would put it on v, where it keeps its own scaled distance. Angles stay in
+    [0, 1) and a robot off v stays off v.
+
+    Args:
+        cfg: configurations ``(*batch, 2)``.
+        n_circles: number of circles for the circle-range check (``None``: circles ≥ 0).
+        check: validate concrete input eagerly; ``False`` evaluates the formula unmasked.
+
+    Returns:
+        Config ``(*batch, 2)``; circle −1 and NaN angles for an invalid configuration (under
+        ``jit``).
+
+    Raises:
+        TypeError: not a Config, or a wrong dtype (eagerly).
+        ValueError: an invalid configuration (eagerly), naming the first bad batch index.
+    """
+    if not check:
+        return retract_unchecked(cfg)
+    cfg, code = _checked(cfg, n_circles, check)
+    return _mask(retract_unchecked(cfg), code)

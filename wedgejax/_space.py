@@ -1,4 +1,4 @@
-"""The physical space Γ = ∨ₙ S¹ and the configuration space X = C²(Γ) (SPEC s.1).
+"""The physical space Γ = ∨ₙ S¹ and the configuration space X = C²(Γ).
 
 A point of Γ is ``(circle k, angle θ)`` with θ ∈ [0, 1) a fraction of a turn counterclockwise;
 θ = 0 is the vertex v shared by all circles and θ = 1/2 the pole p_k. A configuration is a pair
@@ -15,11 +15,13 @@ import jax
 import jax.numpy as jnp
 import numpy as np
 
+from ._status import Status
 from ._types import Angles, Array, ArrayLike, Circles, Int, Scalar
 
 __all__ = [
     "Config",
     "Status",
+    "as_config",
     "vertex_distance",
     "gamma_distance",
     "config_distance",
@@ -31,16 +33,29 @@ __all__ = [
 ]
 
 
+_INT32_MAX = int(np.iinfo(np.int32).max)
+_DTYPE_SENTINEL = int(np.iinfo(np.int32).min)
+"""Circle value that marks, inside ``jit``, a configuration given with a wrong dtype."""
+
+_FLOAT16 = (np.dtype(np.float16), np.dtype(jnp.bfloat16))
+
+
 @jax.tree_util.register_dataclass
 @dataclasses.dataclass(frozen=True)
 class Config:
     """A batch of configurations P = (a, b) ∈ X.
 
+    Angles are fractions of a turn: θ ∈ [0, 1), counterclockwise, θ = 0 the vertex v and
+    θ = ½ the pole. Circles are numbered from 0 in arrays and from 1 in text
+    (``"A=1:0.2,B=2:0.7"``, :meth:`Config.parse`).
+
     Attributes:
-        circle: int32 ``(*batch, 2)``, circle index (0-based) of robots A and B.
+        circle: int ``(*batch, 2)``, circle index (0-based) of robots A and B.
         angle: float ``(*batch, 2)``, angle θ ∈ [0, 1) of robots A and B.
 
     Build one from array-likes with :meth:`Config.of`, or from text with :meth:`Config.parse`.
+    Every public function checks a Config argument the same way (:func:`as_config`): circles
+    of any integer dtype, angles of a float dtype (float16/bfloat16 promoted to float32).
     Subnormal angles (below ~1e-38 in float32) are flushed to zero by XLA on CPU: they count as
     the vertex.
     """
@@ -50,27 +65,48 @@ class Config:
 
     @classmethod
     def of(cls, circle: ArrayLike, angle: ArrayLike, dtype: Any = None) -> Config:
-        """Convert array-likes: circles to int32, angles to ``dtype`` (default float dtype)."""
-        circle = jnp.asarray(circle, dtype=jnp.int32)
-        angle = jnp.asarray(angle, dtype=dtype if dtype is not None else jnp.result_type(float))
-        return cls(circle=circle, angle=angle)
+        """Build a Config from array-likes, refusing wrong dtypes instead of casting them.
+
+        Args:
+            circle: integers ``(*batch, 2)`` (Python ints or an integer array of any width).
+                Values are range-checked before the conversion to int32, so that 2**32 stays
+                out of range instead of wrapping to circle 0.
+            angle: floats ``(*batch, 2)``, fractions of a turn (Python numbers or a float
+                array; float16/bfloat16 are promoted).
+            dtype: float dtype of the angles, at least 32 bits (default: JAX's default float).
+
+        Returns:
+            A Config with int32 circles and ``dtype`` angles.
+
+        Raises:
+            TypeError: a float, bool or object circle array, an integer, bool or complex angle
+                array, or a ``dtype`` that is not a float of at least 32 bits.
+            ValueError: shapes that are not both ``(*batch, 2)``.
+        """
+        if dtype is not None and (not jnp.issubdtype(dtype, jnp.floating)
+                                  or np.dtype(dtype).itemsize < 4):
+            raise TypeError(f"dtype must be a float dtype of at least 32 bits, got {dtype}")
+        dtype = jnp.result_type(float) if dtype is None else dtype
+        angle = _as_array(angle, python_float=True)
+        if jnp.issubdtype(angle.dtype, jnp.floating):
+            angle = angle.astype(dtype)
+        return as_config(cls(_as_array(circle), angle), "cfg")
 
     @classmethod
-    def parse(cls, text: str) -> Config:
-        """Parse ``"A=1:0.20,B=2:0.70"`` (circles numbered from 1, as in the paper)."""
-        pattern = r"\s*A\s*=\s*(\d+)\s*:\s*([^,\s]+)\s*,\s*B\s*=\s*(\d+)\s*:\s*([^,\s]+)\s*"
-        match = re.fullmatch(pattern, text)
-        if match is None:
-            raise ValueError(
-                f"cannot parse configuration {text!r}; expected 'A=<circle>:<angle>,"
-                "B=<circle>:<angle>' with circles numbered from 1, e.g. 'A=1:0.20,B=2:0.70'"
-            )
-        ca, ta, cb, tb = match.groups()
-        try:
-            angles = [float(ta), float(tb)]
-        except ValueError:
-            raise ValueError(f"angles in {text!r} must be numbers") from None
-        return cls.of([int(ca) - 1, int(cb) - 1], angles)
+    def parse(cls, text: str, n_circles: int | None = None) -> Config:
+        """Parse ``"A=1:0.20,B=2:0.70"``: circles numbered from 1, angles fractions of a turn.
+
+        Args:
+            text: ``A=<circle>:<angle>,B=<circle>:<angle>``, spaces allowed.
+            n_circles: if given, circles must be 1 … ``n_circles``.
+
+        Returns:
+            An unbatched Config (circles 0-based).
+
+        Raises:
+            ValueError: text that does not match, with a message saying what to change.
+        """
+        return _parse(cls, text, n_circles)
 
     @property
     def shape(self) -> tuple[int, ...]:
@@ -89,10 +125,139 @@ class Config:
         return _text(np.asarray(self.circle), np.asarray(self.angle))
 
 
-def _text(circle, angle, digits: int = 4) -> str:
+_EXAMPLE = "e.g. 'A=1:0.20,B=2:0.70' (circles numbered from 1, angles in fractions of a turn)"
+_POINT = r"\s*([A-Za-z])\s*=\s*([^:,\s]*)\s*:\s*([^,\s]*)\s*"
+
+
+def _parse(cls, text: str, n_circles: int | None) -> Config:
+    """:meth:`Config.parse` with one specific message per kind of mistake."""
+    match = re.fullmatch(f"{_POINT},{_POINT}", text)
+    if match is None:
+        raise ValueError(f"cannot parse configuration {text!r}: expected "
+                         f"'A=<circle>:<angle>,B=<circle>:<angle>', {_EXAMPLE}")
+    ra, ca, ta, rb, cb, tb = match.groups()
+    if (ra, rb) == ("B", "A"):
+        raise ValueError(f"in {text!r} robot B comes first: write robot A first, "
+                         f"'A={ca if ra == 'A' else cb}:…,B=…'")
+    if (ra.upper(), rb.upper()) == ("A", "B") and (ra, rb) != ("A", "B"):
+        raise ValueError(f"in {text!r} write the robot names in capitals: 'A=…,B=…'")
+    if (ra, rb) != ("A", "B"):
+        raise ValueError(f"in {text!r} the robots are named {ra!r} and {rb!r}; "
+                         f"expected 'A=…,B=…', {_EXAMPLE}")
+    circles, angles = [], []
+    for robot, c, t in (("A", ca, ta), ("B", cb, tb)):
+        if not re.fullmatch(r"\+?\d+", c):
+            raise ValueError(f"circle of robot {robot} in {text!r} must be a whole number "
+                             f"≥ 1, got {c!r}; {_EXAMPLE}")
+        k = int(c)
+        if k < 1 or (n_circles is not None and k > n_circles):
+            top = f"{n_circles}" if n_circles is not None else "n"
+            raise ValueError(f"circle of robot {robot} in {text!r} must be 1 … {top} "
+                             f"(circles are numbered from 1), got {c}")
+        try:
+            theta = float(t)
+        except ValueError:
+            raise ValueError(f"angle of robot {robot} in {text!r} must be a number, got "
+                             f"{t!r}; {_EXAMPLE}") from None
+        circles.append(min(k - 1, _INT32_MAX))
+        angles.append(theta)
+    return cls.of(circles, angles)
+
+
+def _number(x: float, digits: int = 6) -> str:
+    """A float with ``digits`` significant digits, no float noise (0.3f32 → ``0.3``)."""
+    return f"{float(x):.{digits}g}"
+
+
+def _text(circle, angle, digits: int = 6) -> str:
     """One configuration as ``A=c:θ,B=c:θ`` text, circles numbered from 1 (:meth:`Config.parse`)."""
     (ca, cb), (ta, tb) = circle, angle
-    return f"A={ca + 1}:{ta:.{digits}g},B={cb + 1}:{tb:.{digits}g}"
+    return f"A={int(ca) + 1}:{_number(ta, digits)},B={int(cb) + 1}:{_number(tb, digits)}"
+
+
+def _as_array(x, python_float: bool = False):
+    """A jax/numpy array as it is; anything else through NumPy (Python floats if asked)."""
+    if isinstance(x, jax.Array | np.ndarray | np.generic):
+        return x
+    arr = np.asarray(x)
+    if python_float and arr.dtype.kind in "iu":
+        arr = arr.astype(np.float64)            # Python ints written as angles (0 for v)
+    return arr
+
+
+def _dtype_error(name: str, field: str, dtype) -> TypeError:
+    if field == "circle":
+        return TypeError(f"{name}.circle must have an integer dtype (circle indices, any "
+                         f"width), got {dtype}; convert explicitly if the values are whole")
+    return TypeError(f"{name}.angle must have a float dtype (fractions of a turn), got {dtype}")
+
+
+def as_config(cfg: Any, name: str = "cfg") -> Config:
+    """The one check of a Config argument: container, shapes and dtypes, no value checks.
+
+    Circles of any integer dtype become int32 with their values clipped to [−1, 2³¹ − 1]
+    first (an out-of-range circle stays out of range); float16/bfloat16 angles become float32
+    (exactly). Under ``jit`` a wrong dtype cannot raise on values, so the configurations are
+    marked instead and :func:`status` reports :attr:`Status.DTYPE` for them.
+
+    Args:
+        cfg: the argument to check.
+        name: its name in messages.
+
+    Returns:
+        A Config with int32 circles and float angles, same shapes.
+
+    Raises:
+        TypeError: ``cfg`` is not a Config, or (eagerly) has a wrong dtype.
+        ValueError: circle and angle shapes are not both ``(*batch, 2)``.
+    """
+    if not isinstance(cfg, Config):
+        raise TypeError(f"{name} must be a wedgejax.Config, got {type(cfg).__name__}")
+    circle, angle = _as_array(cfg.circle), _as_array(cfg.angle)
+    if np.ndim(angle) < 1 or np.shape(angle)[-1] != 2 or np.shape(circle) != np.shape(angle):
+        raise ValueError(
+            f"{name}.circle and {name}.angle must both have shape (..., 2) (robots A, B), "
+            f"got {np.shape(circle)} and {np.shape(angle)}")
+    circle_ok = jnp.issubdtype(circle.dtype, jnp.integer)
+    angle_ok = jnp.issubdtype(angle.dtype, jnp.floating)
+    if not (circle_ok and angle_ok):
+        traced = isinstance(circle, jax.core.Tracer) or isinstance(angle, jax.core.Tracer)
+        if not traced:
+            raise _dtype_error(name, "circle" if not circle_ok else "angle",
+                               circle.dtype if not circle_ok else angle.dtype)
+        float_dtype = angle.dtype if angle_ok else jnp.result_type(float)
+        return Config(jnp.full(np.shape(circle), _DTYPE_SENTINEL, jnp.int32),
+                      jnp.full(np.shape(angle), jnp.nan, float_dtype))
+    circle = _int32_circles(circle)
+    if angle.dtype in _FLOAT16:
+        angle = angle.astype(np.float32)
+    if circle is cfg.circle and angle is cfg.angle and isinstance(circle, jax.Array) \
+            and isinstance(angle, jax.Array):
+        return cfg
+    return Config(jnp.asarray(circle), jnp.asarray(angle))
+
+
+def _int32_circles(circle):
+    """Integer circles of any width as int32, clipped to [−1, 2³¹ − 1] before the cast."""
+    if circle.dtype == np.int32:
+        return circle
+    if circle.dtype.itemsize > 4 or (circle.dtype.kind == "u" and circle.dtype.itemsize == 4):
+        lib = np if isinstance(circle, np.ndarray | np.generic) else jnp
+        circle = lib.minimum(circle, _INT32_MAX) if circle.dtype.kind == "u" \
+            else lib.clip(circle, -1, _INT32_MAX)
+    return circle.astype(np.int32)
+
+
+def as_float(x: Any, name: str, dtype: Any) -> Array:
+    """``x`` as a float array of ``dtype``: Python numbers and float arrays only.
+
+    Raises:
+        TypeError: an integer, bool, complex or object array.
+    """
+    arr = _as_array(x, python_float=True)
+    if not jnp.issubdtype(arr.dtype, jnp.floating):
+        raise TypeError(f"{name} must be a float (or a float array), got dtype {arr.dtype}")
+    return jnp.asarray(arr, dtype)
 
 
 def safe_divide(num, den, default: float = 0.0):
@@ -156,72 +321,96 @@ def collides(cfg: Config) -> Array:
     return separation(cfg) == 0
 
 
-class Status:
-    """Validity codes carried by plans (failure as data). ``OK`` is 0; the rest name the reason."""
-
-    OK = 0
-    NAN = 1
-    ANGLE_RANGE = 2
-    CIRCLE_RANGE = 3
-    COLLISION = 4
-
-    MESSAGES = {
-        OK: "valid",
-        NAN: "angle is NaN or infinite",
-        ANGLE_RANGE: "angle outside [0, 1)",
-        CIRCLE_RANGE: "circle index out of range",
-        COLLISION: "collision: both robots at the same point",
-    }
-
-
-def status(cfg: Config, n_circles: int = 3) -> Int[Array, "*batch"]:
+def status(cfg: Config, n_circles: int | None = 3) -> Int[Array, "*batch"]:
     """Per-configuration :class:`Status` code (0 = valid); traceable, usable inside ``jit``.
 
-    The first failing check wins, in the order NaN, angle range, circle range, collision.
+    The first failing check wins, in the order dtype, NaN, angle range, circle range,
+    collision. Circles may have any integer dtype (compared without a cast).
+
+    Args:
+        cfg: configurations ``(*batch, 2)``.
+        n_circles: circles must be 0 … ``n_circles`` − 1; ``None`` checks only that they are
+            ≥ 0.
+
+    Returns:
+        int32 ``(*batch,)`` codes.
+
+    Raises:
+        TypeError: ``cfg`` is not a Config.
+        ValueError: shapes that are not both ``(*batch, 2)`` (shapes are static, so this is
+            raised under ``jit`` too).
     """
-    angle, circle = cfg.angle, cfg.circle
+    if not isinstance(cfg, Config):
+        raise TypeError(f"cfg must be a wedgejax.Config, got {type(cfg).__name__}")
+    angle, circle = _as_array(cfg.angle), _as_array(cfg.circle)
+    if np.ndim(angle) < 1 or np.shape(angle)[-1] != 2 or np.shape(circle) != np.shape(angle):
+        raise ValueError(f"cfg.circle and cfg.angle must both have shape (..., 2) (robots A, "
+                         f"B), got {np.shape(circle)} and {np.shape(angle)}")
+    if not (jnp.issubdtype(circle.dtype, jnp.integer)
+            and jnp.issubdtype(angle.dtype, jnp.floating)):
+        return jnp.full(np.shape(angle)[:-1], Status.DTYPE, jnp.int32)
+    angle, circle = jnp.asarray(angle), jnp.asarray(_int32_circles(circle))
+    cfg = Config(circle, angle)
     finite = jnp.all(jnp.isfinite(angle), axis=-1)
     in_range = jnp.all((angle >= 0) & (angle < 1), axis=-1)
-    circle_ok = jnp.all((circle >= 0) & (circle < n_circles), axis=-1)
+    top = _INT32_MAX if n_circles is None else n_circles
+    circle_ok = jnp.all((circle >= 0) & (circle < top), axis=-1)
     code = jnp.where(collides(cfg), Status.COLLISION, Status.OK)
     code = jnp.where(circle_ok, code, Status.CIRCLE_RANGE)
     code = jnp.where(in_range, code, Status.ANGLE_RANGE)
-    return jnp.where(finite, code, Status.NAN).astype(jnp.int32)
+    code = jnp.where(finite, code, Status.NAN)
+    if circle.dtype == np.int32:
+        code = jnp.where(jnp.any(circle == _DTYPE_SENTINEL, axis=-1), Status.DTYPE, code)
+    return code.astype(jnp.int32)
 
 
 _status_jit = jax.jit(status, static_argnames="n_circles")
 
 
-def validate(cfg: Config, n_circles: int = 3, name: str = "cfg") -> Config:
-    """Check ``cfg`` eagerly; raise ``ValueError`` naming the first bad batch index and reason.
+def validate(cfg: Config, n_circles: int | None = 3, name: str = "cfg") -> Config:
+    """Check ``cfg`` eagerly and return it converted (:func:`as_config`).
 
-    Checks the container (a :class:`Config`), dtypes (integer circles, floating angles), shapes
-    (both ``(*batch, 2)``, equal), then each configuration (:func:`status`). Returns ``cfg``.
+    Checks the container, shapes and dtypes (:func:`as_config`), then every configuration
+    (:func:`status`); the message names the first bad batch index, the reason and the entry,
+    with circles numbered from 1 as in ``A=c:θ`` text.
+
+    Args:
+        cfg: configurations ``(*batch, 2)``.
+        n_circles: number of circles (``None``: circles only need to be ≥ 0).
+        name: the argument's name in messages.
+
+    Returns:
+        ``cfg`` with int32 circles and float angles.
+
+    Raises:
+        TypeError: not a Config, or a wrong dtype.
+        ValueError: wrong shapes, or an invalid configuration.
     """
-    if not isinstance(cfg, Config):
-        raise TypeError(f"{name} must be a wedgejax.Config, got {type(cfg).__name__}")
-    circle, angle = np.asarray(cfg.circle), np.asarray(cfg.angle)
-    if not np.issubdtype(circle.dtype, np.integer):
-        raise ValueError(f"{name}.circle must have an integer dtype, got {circle.dtype}")
-    if not np.issubdtype(angle.dtype, np.floating):
-        raise ValueError(f"{name}.angle must have a floating dtype, got {angle.dtype}")
-    if angle.ndim < 1 or angle.shape[-1] != 2 or circle.shape != angle.shape:
-        raise ValueError(
-            f"{name}.circle and {name}.angle must both have shape (..., 2) (robots A, B), "
-            f"got {circle.shape} and {angle.shape}"
-        )
-    # One compiled kernel (cached, also by the persistent compilation cache), not op by op.
-    codes = np.asarray(_status_jit(Config(circle, angle), n_circles=int(n_circles)))
+    raw_circle = _as_array(getattr(cfg, "circle", None))
+    cfg = as_config(cfg, name)
+    codes = np.asarray(_status_jit(cfg, n_circles=None if n_circles is None else int(n_circles)))
     bad = np.argwhere(codes != Status.OK)
     if len(bad):
         index = tuple(int(i) for i in bad[0]) if codes.ndim else ()
-        where = f"{name}[{', '.join(map(str, index))}]" if index else name
-        reason = Status.MESSAGES[int(codes[index])]
-        if codes[index] == Status.CIRCLE_RANGE:
-            reason += (f" (n_circles={n_circles}: circle indices 0 … {n_circles - 1}, "
-                       f"written 1 … {n_circles} in 'A=c:θ' text)")
-        detail = (f"circle={circle[index].tolist()}, angle={angle[index].tolist()} "
-                  f"({_text(circle[index], angle[index], digits=6)})")
-        more = f" ({len(bad)} invalid in total)" if len(bad) > 1 else ""
-        raise ValueError(f"invalid configuration {where}: {reason}; {detail}{more}")
+        raise ValueError(_invalid_message(cfg, np.asarray(raw_circle), codes, index, name,
+                                          n_circles, len(bad)))
     return cfg
+
+
+def _invalid_message(cfg, raw_circle, codes, index, name, n_circles, count) -> str:
+    where = f"{name}[{', '.join(map(str, index))}]" if index else name
+    code = int(codes[index])
+    reason = Status(code).message
+    circle, angle = raw_circle[index], np.asarray(cfg.angle)[index]
+    if code == Status.CIRCLE_RANGE:
+        reason += (f": there are {n_circles} circles (n_circles={n_circles}), numbered "
+                   f"1 … {n_circles} (0 … {n_circles - 1} in arrays)" if n_circles is not None
+                   else ": circle indices must be ≥ 0")
+    elif code == Status.COLLISION:
+        reason += "; move one robot (a different angle, or a different circle off the vertex)"
+    elif code == Status.ANGLE_RANGE:
+        reason += "; reduce the angle mod 1 (1.25 turns is 0.25)"
+    detail = (f"the entry is A={int(circle[0]) + 1}:{_number(angle[0])},"
+              f"B={int(circle[1]) + 1}:{_number(angle[1])} (circles numbered from 1)")
+    more = f" ({count} invalid in total)" if count > 1 else ""
+    return f"invalid configuration {where}: {reason}; {detail}{more}"

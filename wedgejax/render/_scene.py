@@ -127,7 +127,7 @@ def traces(circles: np.ndarray, angles: np.ndarray, num_t: int = 17) -> np.ndarr
 
     cfg = Config.of(circles, angles)
     t = jnp.linspace(0.0, 1.0, num_t)[:, None]
-    return np.asarray(homotopy(cfg, t).angle, float)
+    return np.asarray(homotopy(cfg, t, check=False).angle, float)
 
 
 def square_grid_lines(i: int, j: int, lines: int = 9, num: int = 161, t: float = 0.0,
@@ -151,7 +151,7 @@ def square_grid_lines(i: int, j: int, lines: int = 9, num: int = 161, t: float =
     gap = np.abs(ang[..., 0] - ang[..., 1])
     ok = np.minimum(gap, 1 - gap) > eps if i == j else np.ones(gap.shape, bool)
     cfg = Config.of(np.broadcast_to(np.array([i, j]), ang.shape), np.mod(ang, 1.0))
-    moved = np.asarray(homotopy(cfg, jnp.asarray(t)).angle, float)
+    moved = np.asarray(homotopy(cfg, jnp.asarray(t), check=False).angle, float)
     moved = np.where(ang == 1.0, 1.0, moved)                  # the far edge stays at θ = 1
     polylines = []
     for line_ok, line in zip(ok, moved, strict=True):

@@ -1,0 +1,128 @@
+"""Path geometry of sample lists: the lifted continuous path, its exact clearance, regularity.
+
+A :class:`~wedgejax.Config` ``(*batch, K, 2)`` is read as the path that, between samples k and
+k+1 (a *piece*), moves each robot along the geodesic of Γ at constant speed, both robots on one
+parameter s ∈ [0, 1]. In *lifted* coordinates u ∈ ℝ (θ = u mod 1) with the sample's circle label
+fixed, a robot's piece is
+
+- same label c: the segment u_k → u_{k+1} on circle c (it may pass v and stay on c);
+- labels c ≠ c': u_k → m_k on c, then m_k → u_{k+1} on c', where the integer m_k is v. The
+  robot changes circle only there, at v.
+
+:func:`lift` chooses u and m_k so that each part is the geodesic (length ≤ ½); the sample list
+is *regular* when every part is shorter than ½ (then the geodesic is unique).
+
+Between the *events* (s = 0, 1, a robot at v) each robot sits on one circle and moves linearly
+in u. On different circles the separation δ(u_A) + δ(u_B) is then concave; on one circle it is
+dist(u_A − u_B, ℤ), zero exactly when u_A − u_B passes an integer. So the minimum over a piece is
+the minimum at the events, or 0 if u_A − u_B passes an integer between two events on a common
+circle (:func:`path_clearance`).
+"""
+
+from __future__ import annotations
+
+from typing import NamedTuple
+
+import jax.numpy as jnp
+
+from ._space import Config, safe_divide
+from ._types import Array, Float
+
+__all__ = ["Lift", "lift", "path_clearance", "is_regular"]
+
+
+class Lift(NamedTuple):
+    """Lifted coordinates of a sample list (see the module docstring).
+
+    u: ``(*b, K, 2)`` with u ≡ θ (mod 1); circle: ``(*b, K, 2)`` labels; via: ``(*b, K−1, 2)`` the
+    integer m_k (lifted v) of a switching piece; switch: ``(*b, K−1, 2)`` the labels differ.
+    """
+
+    u: Array
+    circle: Array
+    via: Array
+    switch: Array
+
+
+def _wrap(x: Array) -> Array:
+    """x − round(x) ∈ [−½, ½]: signed distance from x to the nearest integer."""
+    return x - jnp.round(x)
+
+
+def lift(paths: Config) -> Lift:
+    """Lift a sample list: geodesic increments, a switching robot through the nearest v.
+
+    Same label: u_{k+1} = u_k + w(θ_{k+1} − θ_k); labels differ: m_k = u_k − w(θ_k),
+    u_{k+1} = m_k + w(θ_{k+1}), with w(x) = x − round(x). So u_0 = θ_0 and u is a cumulative sum.
+    """
+    theta, circle = paths.angle, paths.circle
+    switch = circle[..., 1:, :] != circle[..., :-1, :]
+    w0, w1 = _wrap(theta[..., :-1, :]), _wrap(theta[..., 1:, :])
+    step = jnp.where(switch, w1 - w0, _wrap(theta[..., 1:, :] - theta[..., :-1, :]))
+    u = jnp.concatenate([theta[..., :1, :], theta[..., :1, :] + jnp.cumsum(step, axis=-2)], -2)
+    via = jnp.round(u[..., :-1, :] - w0)                    # an integer up to rounding of u
+    return Lift(u, circle, via, switch)
+
+
+def _signed_parts(lf: Lift) -> tuple[Array, Array]:
+    """Signed lifted displacement of each robot's parts (first, second): ``(*b, K−1, 2)``."""
+    u0, u1 = lf.u[..., :-1, :], lf.u[..., 1:, :]
+    q0 = jnp.where(lf.switch, lf.via - u0, u1 - u0)
+    q1 = jnp.where(lf.switch, u1 - lf.via, 0.0)
+    return q0, q1
+
+
+def _parts(lf: Lift) -> tuple[Array, Array]:
+    """Part lengths (first, second) of each robot's piece: ``(*b, K−1, 2)`` each."""
+    q0, q1 = _signed_parts(lf)
+    return jnp.abs(q0), jnp.abs(q1)
+
+
+def _piece_clearance(lf: Lift) -> Float[Array, "*b P"]:
+    """Exact minimum separation over each piece (module docstring): ``(*b, K−1)``."""
+    u0, u1 = lf.u[..., :-1, :], lf.u[..., 1:, :]
+    c0, c1 = lf.circle[..., :-1, :], lf.circle[..., 1:, :]
+    p0, p1 = _parts(lf)
+    ell = p0 + p1
+    # Each robot is at v at most once inside a piece: a switching robot at s = p0/ℓ, a robot on
+    # one circle where u passes the integer nearest its midpoint (its part is at most ½ long).
+    s_switch = safe_divide(p0, ell)
+    s_cross = safe_divide(jnp.round(0.5 * (u0 + u1)) - u0, u1 - u0)
+    crosses = (s_cross >= 0) & (s_cross <= 1)
+    s_v = jnp.where(lf.switch, s_switch, jnp.where(crosses, s_cross, 0.0))
+    lo, hi = jnp.min(s_v, axis=-1), jnp.max(s_v, axis=-1)
+    events = jnp.stack([jnp.zeros_like(lo), lo, hi, jnp.ones_like(lo)], -1)   # (*b, P, 4)
+    mids = 0.5 * (events[..., :-1] + events[..., 1:])
+
+    def robot(r: int) -> tuple[Array, Array]:
+        """Lifted coordinate at the events and circle on the sub-intervals of robot r."""
+        a, b, m, q0 = u0[..., r, None], u1[..., r, None], lf.via[..., r, None], p0[..., r, None]
+        sw, first, second = lf.switch[..., r, None], c0[..., r, None], c1[..., r, None]
+        d = events * ell[..., r, None]
+        bent = jnp.where(d <= q0, a + jnp.sign(m - a) * d, m + jnp.sign(b - m) * (d - q0))
+        lifted = jnp.where(sw, bent, a + events * (b - a))
+        circle = jnp.where(sw & (mids > s_switch[..., r, None]), second, first)
+        return lifted, circle
+
+    (ua, ca), (ub, cb) = robot(0), robot(1)
+    gap = ua - ub
+    # Circles at the events: the sub-interval's circle after it (the last: before it); a robot
+    # at v has both, and both separation formulas agree there.
+    same = jnp.concatenate([ca == cb, (ca == cb)[..., -1:]], -1)
+    sep = jnp.where(same, jnp.abs(_wrap(gap)), jnp.abs(_wrap(ua)) + jnp.abs(_wrap(ub)))
+    passes = (ca == cb) & (jnp.floor(gap[..., :-1]) != jnp.floor(gap[..., 1:]))
+    return jnp.where(jnp.any(passes, axis=-1), 0.0, jnp.min(sep, axis=-1))
+
+
+def path_clearance(paths: Config) -> Float[Array, "*batch P"]:
+    """Exact minimum separation of A and B over each piece of a sample list: ``(*batch, K−1)``.
+
+    Pieces are geodesic on Γ for each robot (module docstring); 0 where a piece collides.
+    """
+    return _piece_clearance(lift(paths))
+
+
+def is_regular(paths: Config) -> Array:
+    """True where every robot's every part is shorter than ½ (geodesics unique): ``(*batch,)``."""
+    p0, p1 = _parts(lift(paths))
+    return jnp.all(jnp.maximum(p0, p1) < 0.5, axis=(-2, -1))

@@ -66,3 +66,27 @@ def test_console_entry_point_runs():
                           "A=1:0.20,B=2:0.70", "--goal", "A=3:0.40,B=3:0.90"],
                          capture_output=True, text=True, check=True).stdout
     assert "domain: U" in out
+
+
+def test_explain_n1_moving_plan_is_not_called_standing():
+    # One circle: no header line, so a single moving step was reported as "stay".
+    s, g = wj.Config.of([0, 0], [0.1, 0.6]), wj.Config.of([0, 0], [0.3, 0.8])
+    p = wj.plan(s, g, n_circles=1)
+    lines = wj.explain(p)
+    assert float(p.length) > 0.3
+    assert not any("stay where they are" in line for line in lines)
+    assert any(line.startswith("main step") for line in lines)
+
+
+def test_explain_never_prints_a_move_between_equal_looking_angles():
+    s, g = wj.Config.of([0, 0], [0.1, 0.6]), wj.Config.of([0, 0], [0.3, 0.8])
+    for line in wj.explain(wj.plan(s, g, n_circles=1)):
+        for part in line.split(" while "):
+            if " from " in part:
+                a, b = part.split(" from ", 1)[1].split(" to ", 1)
+                assert a != b, line
+
+
+def test_explain_rejects_what_is_not_a_plan():
+    with pytest.raises(TypeError, match="Plan"):
+        wj.explain(wj.Config.parse("A=1:0.2,B=2:0.7"))

@@ -357,3 +357,90 @@ def test_plan_paths_bitwise_equal_to_stored_baseline(dtype, n, route, k):
         assert paths.angle.dtype == np.dtype(dtype)
         np.testing.assert_array_equal(np.asarray(paths.circle), data[f"{key}_K{k}_circle"])
         np.testing.assert_array_equal(np.asarray(paths.angle), data[f"{key}_K{k}_angle"])
+
+
+def test_n1_move_just_below_the_pole_is_cut_at_the_pole_and_at_v():
+    # A starts 3e-7 below the pole and moves antipodally by ½ + 5e-7: the move passes the pole
+    # and v; one cut at the pole left a segment ending at θ = 1.0000005 (through v).
+    start = wj.Config.of([0, 0], np.float32([0.49999973, 0.99999976]))
+    goal = wj.Config.of([0, 0], np.float32([1.5e-7, 5.000002e-01]))
+    p = wj.plan(start, goal, n_circles=1)
+    check_plan(p, start, goal)
+    check_samples(wj.sample(p, K), p, start, goal)
+
+
+def test_float16_angles_near_v_are_promoted_not_planned_in_half_precision():
+    # Both robots of an endpoint within 8e-6 of v: in float16 the plan had length inf.
+    start = wj.Config(jnp.array([0, 1]), jnp.array([4e-6, 6e-6], jnp.float16))
+    goal = wj.Config(jnp.array([2, 2]), jnp.array([0.4, 0.9], jnp.float16))
+    p = wj.plan(start, goal)
+    assert p.start.dtype == jnp.float32 and np.isfinite(float(p.length))
+    check_plan(p, *(wj.Config(c.circle, c.angle.astype(jnp.float32)) for c in (start, goal)))
+
+
+@pytest.mark.parametrize("circle", [[1.7, 0.0], [-0.5, 1.0], [np.nan, 1.0]])
+def test_float_circles_are_refused_eagerly_and_flagged_inside_jit(circle):
+    cfg = wj.Config(jnp.array(circle, jnp.float32), jnp.array([0.2, 0.7]))
+    goal = wj.Config.of([2, 2], [0.4, 0.9])
+    with pytest.raises(TypeError, match="integer dtype"):
+        wj.plan(cfg, goal)
+    p = jax.jit(wj.plan)(cfg, goal)
+    assert int(p.status) == wj.Status.DTYPE and np.isnan(float(p.length))
+
+
+def test_bool_circles_and_int_angles_are_refused():
+    goal = wj.Config.of([2, 2], [0.4, 0.9])
+    with pytest.raises(TypeError, match="start.circle must have an integer dtype"):
+        wj.plan(wj.Config(jnp.array([True, False]), jnp.array([0.2, 0.7])), goal)
+    with pytest.raises(TypeError, match="start.angle must have a float dtype"):
+        wj.plan(wj.Config(jnp.array([0, 1]), jnp.array([0, 1])), goal)
+    assert int(jax.jit(wj.status)(wj.Config(jnp.array([True, False]),
+                                            jnp.array([0.2, 0.7])))) == wj.Status.DTYPE
+
+
+def test_int64_circle_past_int32_does_not_wrap_to_circle_0():
+    cfg = wj.Config(np.array([2**32, 1], np.int64), np.array([0.2, 0.7]))
+    assert int(wj.status(cfg)) == wj.Status.CIRCLE_RANGE
+    with pytest.raises(ValueError, match="circle index out of range"):
+        wj.validate(cfg)
+    ok = wj.Config(np.array([0, 1], np.int64), np.array([0.2, 0.7]))
+    assert int(wj.plan(ok, ok).status) == 0                # in-range int64 keeps working
+    for dtype in ("int8", "uint8", "uint32", "uint64"):
+        assert int(wj.status(wj.Config(np.array([0, 1], dtype), np.array([0.2, 0.7])))) == 0
+
+
+def test_status_of_a_wrong_shape_is_an_error():
+    with pytest.raises(ValueError, match=r"shape \(\.\.\., 2\)"):
+        wj.status(wj.Config(jnp.zeros((1, 3), jnp.int32), jnp.full((1, 3), 0.25)))
+
+
+@pytest.mark.parametrize("t", [float("nan"), -0.1, 1.5])
+def test_path_at_flags_t_outside_the_unit_interval(t):
+    p = wj.plan(wj.Config.parse("A=1:0.2,B=2:0.7"), wj.Config.parse("A=3:0.4,B=3:0.9"))
+    with pytest.raises(ValueError, match=r"t must be in \[0, 1\]"):
+        wj.path_at(p, t)
+    at = jax.jit(wj.path_at)(p, t)
+    assert np.isnan(np.asarray(at.angle)).all() and (np.asarray(at.circle) == -1).all()
+    np.testing.assert_array_equal(jax.jit(wj.path_at)(p, 1.0).angle, p.goal_config.angle)
+
+
+def test_is_node_point_and_domain_refuse_invalid_input():
+    both_at_v = wj.Config.of([0, 1], [0.0, 0.0])
+    goal = wj.Config.parse("A=3:0.4,B=3:0.9")
+    with pytest.raises(ValueError, match="collision"):
+        wj.is_node_point(both_at_v)
+    with pytest.raises(ValueError, match="collision"):
+        wj.domain(both_at_v, goal)
+    assert not bool(jax.jit(wj.is_node_point)(both_at_v))
+    assert int(jax.jit(wj.domain)(both_at_v, goal)) == -1
+
+
+def test_help_shows_signatures_and_docstrings():
+    import inspect
+    import pydoc
+
+    for fn in (wj.sample, wj.path_at, wj.plan, wj.plan_paths):
+        text = pydoc.render_doc(fn, renderer=pydoc.plaintext)
+        assert "_Kernel" not in text and "Returns:" in text
+        assert inspect.signature(fn).parameters
+    assert "fraction" in wj.plan.__doc__ and "Raises:" in wj.plan.__doc__

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import jax
 import jax.numpy as jnp
 import numpy as np
 import pytest
@@ -99,3 +100,19 @@ def test_examples_from_the_spec():
     cfg = wj.Config.parse("A=1:0.25,B=1:0.50")          # same circle, crossing the pole
     r = wj.retract(cfg)
     np.testing.assert_allclose(r.angle, [1 / 6, 2 / 3], atol=1e-6)
+
+
+def test_retract_and_homotopy_refuse_invalid_input_eagerly_and_flag_it_in_jit():
+    both_at_v = wj.Config.of([0, 1], [0.0, 0.0])
+    with pytest.raises(ValueError, match="collision"):
+        wj.retract(both_at_v)
+    with pytest.raises(ValueError, match="collision"):
+        wj.homotopy(both_at_v, 0.5)
+    with pytest.raises(TypeError, match="integer dtype"):
+        wj.retract(wj.Config(np.array([0.0, 1.0]), np.array([0.2, 0.3])))
+    r = jax.jit(wj.retract)(both_at_v)
+    h = jax.jit(wj.homotopy)(both_at_v, 0.5)
+    for out in (r, h):
+        assert np.isnan(np.asarray(out.angle)).all() and (np.asarray(out.circle) == -1).all()
+    good = wj.Config.of([0, 1], [0.1, 0.3])
+    np.testing.assert_array_equal(wj.retract(good).angle, wj.retract(good, check=False).angle)

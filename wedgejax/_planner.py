@@ -20,7 +20,8 @@ segments). The path is parametrized by travelled length (|Δθ_A| + |Δθ_B| sum
 For one circle (n = 1, X ≃ S¹, TC = 2) the main step is the paper-free two-rule planner on the
 connecting circle D(1): the shorter way round when r(P_i), r(P_f) are not antipodal on D(1)
 (domain 0, open), counterclockwise by half a turn when they are (domain 1, closed; antipodal up
-to ``ANTIPODAL_TOL``); it is split at v so no segment crosses the vertex.
+to ``ANTIPODAL_TOL``); it is split at v and at the pole so no segment crosses the vertex
+(S = 7 segments for n = 1).
 """
 
 from __future__ import annotations
@@ -169,20 +170,24 @@ tolerance (so decimal inputs such as 0.1 and 0.6 are antipodal in float32 too)."
 
 
 def _d1_arcs(phi_i, phi_f):
-    """n = 1: the move on D(1) from θ_A = φ_i to φ_f, as two pieces that do not cross v.
+    """n = 1: the move on D(1) from θ_A = φ_i to φ_f, as three pieces that do not cross v.
 
     Domain 1 (antipodal, |d − ½| ≤ ANTIPODAL_TOL with d = φ_f − φ_i mod 1): counterclockwise
-    by d ≈ ½. Domain 0: the shorter way round. Returns ``(domain, [(start_A, end_A)] * 2)``;
-    robot B is at θ_A + ½.
+    by d ≈ ½. Domain 0: the shorter way round. A move of up to ½ + ANTIPODAL_TOL can pass two
+    multiples of ½ (starting just below one), so it is cut at both; the last piece is usually
+    empty. Returns ``(domain, [(start_A, end_A)] * 3)``; robot B is at θ_A + ½.
     """
     d = jnp.mod(phi_f - phi_i, 1.0)
     antipodal = jnp.abs(d - 0.5) <= ANTIPODAL_TOL
     delta = jnp.where(antipodal | (d < 0.5), d, d - 1.0)
-    # The first multiple of ½ strictly beyond φ_i in the direction of motion (a node of D(1)).
+    goal = phi_i + delta
+    # The first two multiples of ½ strictly beyond φ_i in the direction of motion (nodes of D(1)).
     up = jnp.floor(2 * phi_i) / 2 + 0.5
     down = jnp.ceil(2 * phi_i) / 2 - 0.5
-    cut = jnp.where(delta > 0, jnp.minimum(up, phi_i + delta), jnp.maximum(down, phi_i + delta))
-    return antipodal.astype(jnp.int32), ((phi_i, cut), (cut, phi_i + delta))
+    forward = delta > 0
+    cut1 = jnp.where(forward, jnp.minimum(up, goal), jnp.maximum(down, goal))
+    cut2 = jnp.where(forward, jnp.minimum(up + 0.5, goal), jnp.maximum(down - 0.5, goal))
+    return antipodal.astype(jnp.int32), ((phi_i, cut1), (cut1, cut2), (cut2, goal))
 
 
 def _normalize(start, end):

@@ -35,7 +35,11 @@ def describe_point(angle: float, digits: int = 6) -> str:
         return "the vertex"
     if angle == 0.5:
         return "the pole"
-    return f"θ = {angle:.{digits}g}"
+    for more in range(digits, 18):             # a point near v or the pole never reads as it
+        text = f"{angle:.{more}g}"
+        if float(text) not in (0.0, 0.5, 1.0):
+            break
+    return f"θ = {text}"
 
 
 def _ends(a: float, b: float) -> tuple[str, str]:

@@ -68,7 +68,7 @@ def sup_distance(p: wj.Config, q: wj.Config) -> np.ndarray:
 
 
 def check_plan(plan: wj.Plan, start: wj.Config, goal: wj.Config) -> None:
-    """Assert the planner's guarantees on the segment list (SPEC s.4), analytically.
+    """Assert the planner's guarantees on the segment list, analytically.
 
     The path starts at P_i and ends at P_f; consecutive segments join; each robot moves inside
     [0, 1] on one circle per segment (never through v inside a segment); a robot changes

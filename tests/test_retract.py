@@ -1,4 +1,4 @@
-"""The deformation retraction H onto the network N (SPEC s.2)."""
+"""The deformation retraction H onto the network N."""
 
 from __future__ import annotations
 
@@ -15,7 +15,7 @@ import wedgejax as wj
 
 
 def on_network(r: wj.Config) -> np.ndarray:
-    """Membership in N, written from SPEC s.3 (not from the library's classifier)."""
+    """Membership in N, written from the definition of N (not from the library's classifier)."""
     ca, cb = np.asarray(r.circle).T
     ta, tb = np.asarray(r.angle, np.float64).T
     same = (ca == cb) & (ta > 0) & (tb > 0)
@@ -77,7 +77,7 @@ def test_retraction_fixes_the_network():
 @given(t=st.floats(0, 1), eps=st.sampled_from([1e-3, 1e-5]), other=st.floats(0.05, 0.95),
        side=st.booleans())
 def test_homotopy_is_continuous_across_one_robot_at_vertex(circle_other, t, eps, other, side):
-    # A at v (both formulas of SPEC s.2 apply) versus A moved off v onto any circle.
+    # A at v (both formulas of H apply) versus A moved off v onto any circle.
     cb = 1
     at_v = wj.Config.of([circle_other, cb], [0.0, other])
     eps_angle = eps if side else 1 - eps

@@ -40,18 +40,42 @@ def _piece_lengths(paths: Config) -> Float[Array, "*batch P 2"]:
 
 
 def travelled_length(paths: Config) -> Scalar:
-    """Σ_k d_Γ(a_k, a_{k+1}) + d_Γ(b_k, b_{k+1}) over a sampled path ``(*batch, K, 2)``."""
+    """Σ_k d_Γ(a_k, a_{k+1}) + d_Γ(b_k, b_{k+1}) over a sampled path.
+
+    Args:
+        paths: sample lists ``(*batch, K, 2)``.
+
+    Returns:
+        float ``(*batch,)``; NaN for a path with NaN samples.
+    """
     return jnp.sum(_piece_lengths(paths), axis=(-2, -1))
 
 
 def plan_length(p: Plan) -> Scalar:
-    """Exact travelled length of a plan, Σ_segments |Δθ_A| + |Δθ_B| (NaN for invalid plans)."""
+    """Exact travelled length of a plan, Σ_segments |Δθ_A| + |Δθ_B|.
+
+    Args:
+        p: plans of batch shape ``(*batch,)``.
+
+    Returns:
+        float ``(*batch,)``; NaN for an invalid plan.
+    """
     return p.length
 
 
 def time_at_unit_speed(x: Plan | Config) -> Scalar:
     """Duration at unit top speed: Σ max(|Δθ_A|, |Δθ_B|) over a plan's segments, or over a
-    sampled path's pieces (geodesic distances on Γ)."""
+    sampled path's pieces (geodesic distances on Γ).
+
+    Args:
+        x: plans of batch shape ``(*batch,)``, or sample lists ``(*batch, K, 2)``.
+
+    Returns:
+        float ``(*batch,)``.
+
+    Raises:
+        TypeError: neither a Plan nor a Config.
+    """
     if isinstance(x, Plan):
         steps = jnp.abs(x.end - x.start)
     elif isinstance(x, Config):
@@ -77,8 +101,22 @@ def path_cost(start_angle: ArrayLike, goal_angle: ArrayLike, start_circle: Array
 
     Angles first, so ``jax.value_and_grad(path_cost, argnums=(0, 1))`` differentiates with respect
     to both endpoints' angles ``(*batch, 2)``; circles are integer ``(*batch, 2)`` (no gradient).
-    ``cost`` is ``"length"`` (:func:`plan_length`) or ``"time"`` (:func:`time_at_unit_speed`).
     Jit-compiled; invalid pairs give NaN.
+
+    Args:
+        start_angle: angles of P_i ``(*batch, 2)`` (fractions of a turn).
+        goal_angle: angles of P_f ``(*batch, 2)``.
+        start_circle: integer circles of P_i, broadcast against ``start_angle``.
+        goal_circle: integer circles of P_f, broadcast against ``goal_angle``.
+        n_circles: number of circles (static).
+        route: route policy (static).
+        cost: ``"length"`` (:func:`plan_length`) or ``"time"`` (:func:`time_at_unit_speed`).
+
+    Returns:
+        float ``(*batch,)``.
+
+    Raises:
+        ValueError: an unknown ``cost``.
     """
     if cost not in COSTS:
         raise ValueError(f"cost must be one of {COSTS}, got {cost!r}")

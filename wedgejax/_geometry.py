@@ -54,6 +54,13 @@ def lift(paths: Config) -> Lift:
 
     Same label: u_{k+1} = u_k + w(θ_{k+1} − θ_k); labels differ: m_k = u_k − w(θ_k),
     u_{k+1} = m_k + w(θ_{k+1}), with w(x) = x − round(x). So u_0 = θ_0 and u is a cumulative sum.
+
+    Args:
+        paths: sample lists ``(*batch, K, 2)``.
+
+    Returns:
+        :class:`Lift` with ``u``, ``circle`` ``(*batch, K, 2)`` and ``via``, ``switch``
+        ``(*batch, K − 1, 2)``.
     """
     theta, circle = paths.angle, paths.circle
     switch = circle[..., 1:, :] != circle[..., :-1, :]
@@ -115,14 +122,27 @@ def _piece_clearance(lf: Lift) -> Float[Array, "*b P"]:
 
 
 def path_clearance(paths: Config) -> Float[Array, "*batch P"]:
-    """Exact minimum separation of A and B over each piece of a sample list: ``(*batch, K−1)``.
+    """Exact minimum separation of A and B over each piece of a sample list.
 
-    Pieces are geodesic on Γ for each robot (module docstring); 0 where a piece collides.
+    Pieces are geodesic on Γ for each robot (module docstring).
+
+    Args:
+        paths: sample lists ``(*batch, K, 2)``.
+
+    Returns:
+        float ``(*batch, K − 1)``: the clearance of each piece, 0 where it collides.
     """
     return _piece_clearance(lift(paths))
 
 
 def is_regular(paths: Config) -> Array:
-    """True where every robot's every part is shorter than ½ (geodesics unique): ``(*batch,)``."""
+    """True where every robot's every part is shorter than ½ (geodesics unique).
+
+    Args:
+        paths: sample lists ``(*batch, K, 2)``.
+
+    Returns:
+        bool ``(*batch,)``.
+    """
     p0, p1 = _parts(lift(paths))
     return jnp.all(jnp.maximum(p0, p1) < 0.5, axis=(-2, -1))

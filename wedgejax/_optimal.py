@@ -26,8 +26,8 @@ path that is monotone per robot between grid points costs on the grid exactly wh
 cell (≤ 2/R per robot and endpoint, 8/R in all), and (ii) in each manoeuvre where a robot steps
 off v by ε → 0 to let the other pass (the swap (A=1:θ, B=2:θ) → (A=2:θ, B=1:θ) needs one; on the
 grid ε = 1/R, costing 2/R). Allowing two such manoeuvres gives L* ≤ ``optimal_length`` ≤
-L* + 12/R. This is an argument, not a proof for every pair; measured on 200 random pairs against
-R = 256, the excess stayed below 2.5/R (R = 32, 64, 128).
+L* + 12/R. This is an argument, not a proof for every pair; the tests compare it against a
+finer grid.
 """
 
 from __future__ import annotations
@@ -54,7 +54,14 @@ _UNUSED = 1e9
 
 
 def discretization_bound(resolution: int) -> float:
-    """The bound 12/R on ``optimal_length − L*`` (module docstring)."""
+    """The bound 12/R on ``optimal_length − L*`` (module docstring).
+
+    Args:
+        resolution: grid points per circle R.
+
+    Returns:
+        12 / R.
+    """
     return 12.0 / resolution
 
 
@@ -89,7 +96,18 @@ class Grid:
 
 @functools.lru_cache(maxsize=4)
 def grid(n_circles: int = 3, resolution: int = 64) -> Grid:
-    """Build (cached) the graph on X for ``n_circles`` circles at ``resolution`` R ≥ 2."""
+    """Build (cached) the graph on X for ``n_circles`` circles at ``resolution`` R ≥ 2.
+
+    Args:
+        n_circles: number of circles n ≥ 1.
+        resolution: grid points per circle R ≥ 2.
+
+    Returns:
+        The :class:`Grid` (G = 1 + n(R − 1) points of Γ_R).
+
+    Raises:
+        ValueError: n < 1 or R < 2.
+    """
     n, r = int(n_circles), int(resolution)
     if n < 1 or r < 2:
         raise ValueError(f"need n_circles >= 1 and resolution >= 2, got {n_circles}, {resolution}")
@@ -232,31 +250,42 @@ def _search(g: Grid, links: _Links, i: int, want_path: bool, upper: float = np.i
     return float(total[k]), chain[::-1]
 
 
-def _as_pairs(start: Config, goal: Config, n_circles: int) -> tuple[Config, Config]:
-    """Validate and broadcast to flat NumPy batches ``(B, 2)``."""
-    validate(start, n_circles, "start")
-    validate(goal, n_circles, "goal")
+def _as_pairs(start: Config, goal: Config, n_circles: int) -> tuple[Config, Config, tuple]:
+    """Validate and broadcast to flat NumPy batches ``(B, 2)``; also the batch shape."""
+    start, goal = validate(start, n_circles, "start"), validate(goal, n_circles, "goal")
     shape = np.broadcast_shapes(np.shape(start.angle), np.shape(goal.angle))
 
     def flat(c: Config) -> Config:
         return Config(np.broadcast_to(np.asarray(c.circle), shape).reshape(-1, 2),
                       np.broadcast_to(np.asarray(c.angle, np.float64), shape).reshape(-1, 2))
 
-    return flat(start), flat(goal)
+    return flat(start), flat(goal), shape[:-1]
 
 
 def optimal_length(start: Config, goal: Config, n_circles: int = 3, resolution: int = 64, *,
                    upper: ArrayLike | None = None, progress: bool = False) -> np.ndarray:
-    """Length of the shortest grid path in X from ``start`` to ``goal`` (batched, NumPy float64).
+    """Length of the shortest grid path in X from ``start`` to ``goal`` (travelled length).
 
     One Dijkstra per pair (SciPy) on the graph of :func:`grid`; never below the true optimum and
-    within :func:`discretization_bound` ``(resolution)`` of it. ``upper``: optional lengths of
-    known collision-free paths (e.g. planned ones), broadcast over the batch; they only prune the
-    search and do not change the result. Raises ``ValueError`` for invalid configurations.
-    ``progress`` shows a tqdm bar.
+    within :func:`discretization_bound` ``(resolution)`` of it.
+
+    Args:
+        start: configurations P_i ``(*batch_i, 2)``.
+        goal: configurations P_f, broadcast against ``start``.
+        n_circles: number of circles.
+        resolution: grid points per circle R ≥ 2.
+        upper: optional lengths of known collision-free paths (e.g. planned ones), broadcast
+            over the batch; they only prune the search and do not change the result.
+        progress: show a tqdm bar.
+
+    Returns:
+        NumPy float64 ``(*batch,)``.
+
+    Raises:
+        TypeError: not a Config, or a wrong dtype.
+        ValueError: an invalid configuration, or a bad ``n_circles`` / ``resolution``.
     """
-    shape = np.broadcast_shapes(np.shape(start.angle), np.shape(goal.angle))[:-1]
-    start, goal = _as_pairs(start, goal, n_circles)
+    start, goal, shape = _as_pairs(start, goal, n_circles)
     g = grid(n_circles, resolution)
     links = _endpoint_links(g, start, goal)
     bounds = np.broadcast_to(np.inf if upper is None else np.asarray(upper, np.float64),
@@ -271,17 +300,30 @@ def optimal_length(start: Config, goal: Config, n_circles: int = 3, resolution: 
 
 def optimal_path(start: Config, goal: Config, n_circles: int = 3, resolution: int = 64
                  ) -> tuple[float, Config]:
-    """The shortest grid path for one pair: ``(length, Config (K, 2))``.
+    """The shortest grid path for one pair.
 
     The samples are P_i, the grid vertices visited, P_f; between consecutive samples each robot
     moves along a geodesic of Γ (as everywhere in wedgejax), so the path can be fed to
-    :func:`~wedgejax._refine.refine` or checked by :func:`~wedgejax._refine.path_clearance`.
-    Its travelled length is the returned length. A robot at v is labelled with the circle of its
-    next sample off v.
+    :func:`~wedgejax.refine` or checked by :func:`~wedgejax.path_clearance`. Its travelled
+    length is the returned length. A robot at v is labelled with the circle of its next sample
+    off v.
+
+    Args:
+        start: one configuration P_i ``(2,)``.
+        goal: one configuration P_f ``(2,)``.
+        n_circles: number of circles.
+        resolution: grid points per circle R ≥ 2.
+
+    Returns:
+        ``(length, path)`` with ``path`` a Config ``(K, 2)``.
+
+    Raises:
+        TypeError: not a Config, or a wrong dtype.
+        ValueError: an invalid or batched configuration.
     """
-    if np.shape(start.angle) != (2,) or np.shape(goal.angle) != (2,):
+    start, goal, shape = _as_pairs(start, goal, n_circles)
+    if shape != ():
         raise ValueError("optimal_path takes one pair of configurations of shape (2,)")
-    start, goal = _as_pairs(start, goal, n_circles)
     g = grid(n_circles, resolution)
     length, chain = _search(g, _endpoint_links(g, start, goal), 0, True)
     a, b = np.divmod(np.asarray(chain or [], np.int64), g.size)

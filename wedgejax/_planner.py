@@ -113,7 +113,14 @@ class Plan:
 
 
 def default_route(n_circles: int) -> str:
-    """The paper's zigzag for n = 3, the shortest routes otherwise."""
+    """The paper's zigzag for n = 3, the shortest routes otherwise.
+
+    Args:
+        n_circles: number of circles.
+
+    Returns:
+        ``"zigzag"`` or ``"shortest"``.
+    """
     return "zigzag" if n_circles == 3 else "shortest"
 
 
@@ -387,6 +394,8 @@ def _evaluate_segments(segments: list[Segment], valid: Bool[Array, "*batch"],
 
 
 def _check_num_samples(num_samples: int) -> None:
+    if not isinstance(num_samples, int | np.integer) or isinstance(num_samples, bool):
+        raise TypeError(f"num_samples must be an integer >= 2, got {num_samples!r}")
     if num_samples < 2:
         raise ValueError(f"num_samples must be >= 2, got {num_samples}")
 
@@ -529,6 +538,12 @@ def default_chunk(num_samples: int) -> int:
 
     Below glibc's 32 MB mmap threshold XLA's output and temporary buffers are reused from the
     heap; larger ones are mapped, and page-faulted in, afresh on every call.
+
+    Args:
+        num_samples: samples per path K.
+
+    Returns:
+        The chunk size in pairs.
     """
     return min(16384, 1 << max(10, (2**22 // max(int(num_samples), 1)).bit_length() - 1))
 
@@ -547,6 +562,23 @@ def plan_paths_chunked(start: Config, goal: Config, num_samples: int = 129, n_ci
     A yielded Config is overwritten two chunks later unless it is still referenced then (its
     buffers are then kept and new ones are allocated); copy it (``np.array``) to keep it
     without holding up the reuse.
+
+    Args:
+        start: configurations P_i ``(*batch_i, 2)``.
+        goal: configurations P_f, broadcast against ``start``.
+        num_samples: samples per path K ≥ 2.
+        n_circles: number of circles.
+        route: route policy; default :func:`default_route`.
+        chunk: pairs per chunk; default :func:`default_chunk`.
+        check: validate the inputs eagerly (as :func:`plan`).
+
+    Returns:
+        An iterator of Configs ``(n, K, 2)`` over the flattened batch.
+
+    Raises:
+        TypeError: a wrong argument type or dtype.
+        ValueError: an invalid configuration (with ``check``), a bad ``chunk``,
+            ``num_samples``, ``n_circles`` or ``route``.
     """
     _check_num_samples(num_samples)
     chunk = default_chunk(num_samples) if chunk is None else chunk

@@ -224,6 +224,24 @@ def refine(paths: Config, *, max_steps: int = 1000, learning_rate: float = 0.03,
     ``vmap`` under ``jit`` (all paths run until the last one stops; finished ones are frozen).
     A path that is already shortest (within rounding) comes back as ``KEPT_INPUT``, an invalid
     one unchanged as ``INVALID_INPUT``; the result is never longer than the input.
+
+    Args:
+        paths: sample lists ``(*batch, K, 2)``, K ≥ 3 (e.g. from :func:`~wedgejax.plan_paths`).
+        max_steps: optimizer steps at most (static).
+        learning_rate: Adam's peak learning rate.
+        smoothing: weight of the energy term.
+        margin: clearance floor kept by every piece (at most half its initial clearance).
+        tol: relative decrease of the objective below which the run has converged.
+        patience: steps per convergence window (static).
+        n_circles: number of circles, for the validity check of the input (static).
+
+    Returns:
+        :class:`Refined` of batch shape ``(*batch,)``, its ``status`` a
+        :class:`~wedgejax.Status` code per path.
+
+    Raises:
+        TypeError: not a Config, or a wrong dtype.
+        ValueError: shapes other than ``(*batch, K, 2)`` with K ≥ 3.
     """
     paths = as_config(paths, "paths")
     if paths.angle.ndim < 2:

@@ -251,6 +251,14 @@ def _int32_circles(circle):
 def as_float(x: Any, name: str, dtype: Any) -> Array:
     """``x`` as a float array of ``dtype``: Python numbers and float arrays only.
 
+    Args:
+        x: the value.
+        name: its name in messages.
+        dtype: the float dtype wanted.
+
+    Returns:
+        A jax array of ``dtype``, the shape of ``x``.
+
     Raises:
         TypeError: an integer, bool, complex or object array.
     """
@@ -268,7 +276,14 @@ def safe_divide(num, den, default: float = 0.0):
 
 
 def vertex_distance(angle: Scalar) -> Scalar:
-    """δ(θ) = min(θ, 1 − θ): geodesic distance from a point at angle θ to the vertex v."""
+    """δ(θ) = min(θ, 1 − θ): geodesic distance from a point at angle θ to the vertex v.
+
+    Args:
+        angle: angles θ ``(*batch,)`` in [0, 1].
+
+    Returns:
+        float ``(*batch,)``.
+    """
     return jnp.minimum(angle, 1.0 - angle)
 
 
@@ -277,6 +292,15 @@ def gamma_distance(circle1: Int[Array, "*b"], angle1: Scalar, circle2: Int[Array
     """Geodesic distance on Γ: ``min(|θ−θ'|, 1−|θ−θ'|)`` on one circle, ``δ(θ)+δ(θ')`` otherwise.
 
     The two formulas agree when either point is the vertex, so circle labels at v do not matter.
+
+    Args:
+        circle1: circles of the first points ``(*batch,)``.
+        angle1: their angles ``(*batch,)``.
+        circle2: circles of the second points ``(*batch,)``.
+        angle2: their angles ``(*batch,)``.
+
+    Returns:
+        float ``(*batch,)``, at most ½ on one circle and at most 1 across circles.
     """
     diff = jnp.abs(angle1 - angle2)
     same = jnp.minimum(diff, 1.0 - diff)
@@ -284,13 +308,28 @@ def gamma_distance(circle1: Int[Array, "*b"], angle1: Scalar, circle2: Int[Array
 
 
 def config_distance(p: Config, q: Config) -> Scalar:
-    """Distance on X: the larger of the two robots' geodesic distances (product sup metric)."""
+    """Distance on X: the larger of the two robots' geodesic distances (product sup metric).
+
+    Args:
+        p: configurations ``(*batch, 2)``.
+        q: configurations broadcast against ``p``.
+
+    Returns:
+        float ``(*batch,)``.
+    """
     d = gamma_distance(p.circle, p.angle, q.circle, q.angle)
     return jnp.max(d, axis=-1)
 
 
 def separation(cfg: Config) -> Scalar:
-    """Geodesic distance between robot A and robot B (0 exactly at a collision)."""
+    """Geodesic distance between robot A and robot B (0 exactly at a collision).
+
+    Args:
+        cfg: configurations ``(*batch, 2)``.
+
+    Returns:
+        float ``(*batch,)``.
+    """
     return gamma_distance(cfg.circle[..., 0], cfg.angle[..., 0],
                           cfg.circle[..., 1], cfg.angle[..., 1])
 
@@ -303,6 +342,14 @@ def linear_min_separation(circle: Circles, start: Angles, end: Angles) -> Scalar
     separation δ(θ_A) + δ(θ_B) is concave along the move, so its minimum is at an end. On one
     circle it is the distance of the linear function θ_A − θ_B to the integers, which vanishes
     iff that function crosses an integer and is otherwise smallest at an end.
+
+    Args:
+        circle: circles of A and B during the move ``(*batch, 2)``.
+        start: angles at the start ``(*batch, 2)``.
+        end: angles at the end ``(*batch, 2)``.
+
+    Returns:
+        float ``(*batch,)``, 0 where the move collides.
     """
     ends = jnp.minimum(
         gamma_distance(circle[..., 0], start[..., 0], circle[..., 1], start[..., 1]),
@@ -317,7 +364,14 @@ def linear_min_separation(circle: Circles, start: Angles, end: Angles) -> Scalar
 
 
 def collides(cfg: Config) -> Array:
-    """True where A and B occupy the same point of Γ (the diagonal Δ removed from Γ × Γ)."""
+    """True where A and B occupy the same point of Γ (the diagonal Δ removed from Γ × Γ).
+
+    Args:
+        cfg: configurations ``(*batch, 2)``.
+
+    Returns:
+        bool ``(*batch,)``.
+    """
     return separation(cfg) == 0
 
 

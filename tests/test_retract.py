@@ -1,7 +1,8 @@
-"""The deformation retraction H onto the network N (SPEC s.2)."""
+"""The deformation retraction H onto the network N."""
 
 from __future__ import annotations
 
+import jax
 import jax.numpy as jnp
 import numpy as np
 import pytest
@@ -14,7 +15,7 @@ import wedgejax as wj
 
 
 def on_network(r: wj.Config) -> np.ndarray:
-    """Membership in N, written from SPEC s.3 (not from the library's classifier)."""
+    """Membership in N, written from the definition of N (not from the library's classifier)."""
     ca, cb = np.asarray(r.circle).T
     ta, tb = np.asarray(r.angle, np.float64).T
     same = (ca == cb) & (ta > 0) & (tb > 0)
@@ -76,7 +77,7 @@ def test_retraction_fixes_the_network():
 @given(t=st.floats(0, 1), eps=st.sampled_from([1e-3, 1e-5]), other=st.floats(0.05, 0.95),
        side=st.booleans())
 def test_homotopy_is_continuous_across_one_robot_at_vertex(circle_other, t, eps, other, side):
-    # A at v (both formulas of SPEC s.2 apply) versus A moved off v onto any circle.
+    # A at v (both formulas of H apply) versus A moved off v onto any circle.
     cb = 1
     at_v = wj.Config.of([circle_other, cb], [0.0, other])
     eps_angle = eps if side else 1 - eps
@@ -99,3 +100,19 @@ def test_examples_from_the_spec():
     cfg = wj.Config.parse("A=1:0.25,B=1:0.50")          # same circle, crossing the pole
     r = wj.retract(cfg)
     np.testing.assert_allclose(r.angle, [1 / 6, 2 / 3], atol=1e-6)
+
+
+def test_retract_and_homotopy_refuse_invalid_input_eagerly_and_flag_it_in_jit():
+    both_at_v = wj.Config.of([0, 1], [0.0, 0.0])
+    with pytest.raises(ValueError, match="collision"):
+        wj.retract(both_at_v)
+    with pytest.raises(ValueError, match="collision"):
+        wj.homotopy(both_at_v, 0.5)
+    with pytest.raises(TypeError, match="integer dtype"):
+        wj.retract(wj.Config(np.array([0.0, 1.0]), np.array([0.2, 0.3])))
+    r = jax.jit(wj.retract)(both_at_v)
+    h = jax.jit(wj.homotopy)(both_at_v, 0.5)
+    for out in (r, h):
+        assert np.isnan(np.asarray(out.angle)).all() and (np.asarray(out.circle) == -1).all()
+    good = wj.Config.of([0, 1], [0.1, 0.3])
+    np.testing.assert_array_equal(wj.retract(good).angle, wj.retract(good, check=False).angle)

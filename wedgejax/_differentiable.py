@@ -1,13 +1,13 @@
 """Differentiable length functionals of plans and sampled paths (gradient-facing API).
 
-Inside each domain of continuity (SPEC s.5) the planned path depends smoothly on the endpoints'
+Inside each domain of continuity the planned path depends smoothly on the endpoints'
 angles and on t: :func:`~wedgejax.plan`, :func:`~wedgejax.sample`, :func:`~wedgejax.path_at` and
 :func:`~wedgejax.plan_paths` compose with ``jax.grad`` with respect to the angles (and t); circle
 indices are discrete and carry no gradient. Every functional here is NaN-safe: gradients are
 finite for every valid input (``|x|`` and ``max`` at ties have finite one-sided derivatives,
 divisions are double-where guarded), and invalid plans give NaN values (failure as data).
 
-- travelled length of a plan: Σ_segments |Δθ_A| + |Δθ_B| (the planner's parameter, SPEC s.4);
+- travelled length of a plan: Σ_segments |Δθ_A| + |Δθ_B| (the planner's parameter);
 - travelled length of a sampled path: Σ_k d_Γ(a_k, a_{k+1}) + d_Γ(b_k, b_{k+1}) (each robot on
   the geodesic of Γ between consecutive samples; a lower bound of the plan's length that
   converges to it as the sampling is refined);
@@ -21,6 +21,7 @@ import functools
 
 import jax
 import jax.numpy as jnp
+import numpy as np
 
 from ._planner import Plan, plan
 from ._space import Config, gamma_distance
@@ -39,18 +40,42 @@ def _piece_lengths(paths: Config) -> Float[Array, "*batch P 2"]:
 
 
 def travelled_length(paths: Config) -> Scalar:
-    """Σ_k d_Γ(a_k, a_{k+1}) + d_Γ(b_k, b_{k+1}) over a sampled path ``(*batch, K, 2)``."""
+    """Σ_k d_Γ(a_k, a_{k+1}) + d_Γ(b_k, b_{k+1}) over a sampled path.
+
+    Args:
+        paths: sample lists ``(*batch, K, 2)``.
+
+    Returns:
+        float ``(*batch,)``; NaN for a path with NaN samples.
+    """
     return jnp.sum(_piece_lengths(paths), axis=(-2, -1))
 
 
 def plan_length(p: Plan) -> Scalar:
-    """Exact travelled length of a plan, Σ_segments |Δθ_A| + |Δθ_B| (NaN for invalid plans)."""
+    """Exact travelled length of a plan, Σ_segments |Δθ_A| + |Δθ_B|.
+
+    Args:
+        p: plans of batch shape ``(*batch,)``.
+
+    Returns:
+        float ``(*batch,)``; NaN for an invalid plan.
+    """
     return p.length
 
 
 def time_at_unit_speed(x: Plan | Config) -> Scalar:
     """Duration at unit top speed: Σ max(|Δθ_A|, |Δθ_B|) over a plan's segments, or over a
-    sampled path's pieces (geodesic distances on Γ)."""
+    sampled path's pieces (geodesic distances on Γ).
+
+    Args:
+        x: plans of batch shape ``(*batch,)``, or sample lists ``(*batch, K, 2)``.
+
+    Returns:
+        float ``(*batch,)``.
+
+    Raises:
+        TypeError: neither a Plan nor a Config.
+    """
     if isinstance(x, Plan):
         steps = jnp.abs(x.end - x.start)
     elif isinstance(x, Config):
@@ -58,6 +83,14 @@ def time_at_unit_speed(x: Plan | Config) -> Scalar:
     else:
         raise TypeError(f"expected a Plan or a Config, got {type(x).__name__}")
     return jnp.sum(jnp.max(steps, axis=-1), axis=-1)
+
+
+def _broadcast(circle, angle):
+    """Circles broadcast to the angles' shape (without a cast: dtype checks come after)."""
+    if isinstance(circle, jax.Array):
+        return jnp.broadcast_to(circle, jnp.broadcast_shapes(circle.shape, jnp.shape(angle)))
+    circle = np.asarray(circle)
+    return np.broadcast_to(circle, np.broadcast_shapes(circle.shape, np.shape(angle)))
 
 
 @functools.partial(jax.jit, static_argnames=("n_circles", "route", "cost"))
@@ -68,13 +101,27 @@ def path_cost(start_angle: ArrayLike, goal_angle: ArrayLike, start_circle: Array
 
     Angles first, so ``jax.value_and_grad(path_cost, argnums=(0, 1))`` differentiates with respect
     to both endpoints' angles ``(*batch, 2)``; circles are integer ``(*batch, 2)`` (no gradient).
-    ``cost`` is ``"length"`` (:func:`plan_length`) or ``"time"`` (:func:`time_at_unit_speed`).
     Jit-compiled; invalid pairs give NaN.
+
+    Args:
+        start_angle: angles of P_i ``(*batch, 2)`` (fractions of a turn).
+        goal_angle: angles of P_f ``(*batch, 2)``.
+        start_circle: integer circles of P_i, broadcast against ``start_angle``.
+        goal_circle: integer circles of P_f, broadcast against ``goal_angle``.
+        n_circles: number of circles (static).
+        route: route policy (static).
+        cost: ``"length"`` (:func:`plan_length`) or ``"time"`` (:func:`time_at_unit_speed`).
+
+    Returns:
+        float ``(*batch,)``.
+
+    Raises:
+        ValueError: an unknown ``cost``.
     """
     if cost not in COSTS:
         raise ValueError(f"cost must be one of {COSTS}, got {cost!r}")
     dtype = jnp.result_type(start_angle, goal_angle, float)
-    start = Config.of(start_circle, start_angle, dtype)
-    goal = Config.of(goal_circle, goal_angle, dtype)
+    start = Config.of(_broadcast(start_circle, start_angle), start_angle, dtype)
+    goal = Config.of(_broadcast(goal_circle, goal_angle), goal_angle, dtype)
     p = plan(start, goal, n_circles=n_circles, route=route)
     return plan_length(p) if cost == "length" else time_at_unit_speed(p)

@@ -73,7 +73,8 @@ def _check_int(name: str, value: object, minimum: int) -> int:
 
 def _subdivided_wedge(n_circles: int, subdivision: int) -> tuple[list[Vertex], list[Edge]]:
     """G: loop k is the cycle v - wk.1 - ... - wk.(m-1) - v of ``m = subdivision`` edges."""
-    vertices, edges = ["v"], []
+    vertices: list[Vertex] = ["v"]
+    edges: list[Edge] = []
     for k in range(1, n_circles + 1):
         loop = ["v", *(f"w{k}.{j}" for j in range(1, subdivision)), "v"]
         vertices.extend(loop[1:-1])

@@ -234,50 +234,56 @@ def network(n_circles: int) -> Network:
     n = int(n_circles)
     if n != n_circles or n < 1:
         raise ValueError(f"n_circles must be an integer >= 1, got {n_circles!r}")
-    names, kinds, circ, ang = [], [], [], []
-    for i in range(n):
-        names.append(f"JA({i + 1})"), kinds.append("JA"), circ.append((i, i)), ang.append((.5, 0.))
-    for j in range(n):
-        names.append(f"JB({j + 1})"), kinds.append("JB"), circ.append((j, j)), ang.append((0., .5))
-    for i in range(n):
-        for j in range(n):
-            if i != j:
-                names.append(f"CC({i + 1},{j + 1})"), kinds.append("CC")
-                circ.append((i, j)), ang.append((.5, .5))
-    proto = Network(n, tuple(names), tuple(kinds), np.array(circ, np.int32).reshape(-1, 2),
-                    np.array(ang, float).reshape(-1, 2), (), (), *(np.zeros((0, 2)),) * 4,
-                    np.zeros(0))
-    e_names, e_circ_names, e_circ, e_start, e_end, e_nodes, e_len = [], [], [], [], [], [], []
+    return _with_edges(_nodes(n))
 
-    def add(name, circle_name, circles, start, end, nodes):
-        e_names.append(name), e_circ_names.append(circle_name), e_circ.append(circles)
-        e_start.append(start), e_end.append(end), e_nodes.append(nodes)
-        e_len.append(abs(end[0] - start[0]) + abs(end[1] - start[1]))
 
+_NodeRow = tuple[str, str, tuple[int, int], tuple[float, float]]
+_EdgeRow = tuple[str, str, tuple[int, int], tuple[float, float], tuple[float, float],
+                 tuple[int, int]]
+
+
+def _nodes(n: int) -> Network:
+    """N with its nodes only: JA(1..n), JB(1..n), then CC(i, j) for i != j, row-major."""
+    rows: list[_NodeRow] = [(f"JA({i + 1})", "JA", (i, i), (.5, 0.)) for i in range(n)]
+    rows += [(f"JB({j + 1})", "JB", (j, j), (0., .5)) for j in range(n)]
+    rows += [(f"CC({i + 1},{j + 1})", "CC", (i, j), (.5, .5))
+             for i in range(n) for j in range(n) if i != j]
+    return Network(n, tuple(r[0] for r in rows), tuple(r[1] for r in rows),
+                   np.array([r[2] for r in rows], np.int32).reshape(-1, 2),
+                   np.array([r[3] for r in rows], float).reshape(-1, 2), (), (),
+                   *(np.zeros((0, 2)),) * 4, np.zeros(0))
+
+
+def _with_edges(proto: Network) -> Network:
+    """``proto`` with its semicircle edges, two halves per circle: V(i, j) and H(i, j) for
+    i != j, then D(k); each half as (name, circle, circles, start, end, (node, node))."""
+    n = proto.n
+    rows: list[_EdgeRow] = []
     for i in range(n):
         for j in range(n):
             if i == j:
                 continue
             c, v = f"V({i + 1},{j + 1})", proto.cc(i, j)
-            add(f"{c} first half", c, (i, j), (.5, 0.), (.5, .5), (proto.ja(i), v))
-            add(f"{c} second half", c, (i, j), (.5, .5), (.5, 1.), (v, proto.ja(i)))
+            rows.append((f"{c} first half", c, (i, j), (.5, 0.), (.5, .5), (proto.ja(i), v)))
+            rows.append((f"{c} second half", c, (i, j), (.5, .5), (.5, 1.), (v, proto.ja(i))))
     for i in range(n):
         for j in range(n):
             if i == j:
                 continue
             c, v = f"H({i + 1},{j + 1})", proto.cc(i, j)
-            add(f"{c} first half", c, (i, j), (0., .5), (.5, .5), (proto.jb(j), v))
-            add(f"{c} second half", c, (i, j), (.5, .5), (1., .5), (v, proto.jb(j)))
+            rows.append((f"{c} first half", c, (i, j), (0., .5), (.5, .5), (proto.jb(j), v)))
+            rows.append((f"{c} second half", c, (i, j), (.5, .5), (1., .5), (v, proto.jb(j))))
     for k in range(n):
-        c = f"D({k + 1})"
-        add(f"{c} first half", c, (k, k), (0., .5), (.5, 1.), (proto.jb(k), proto.ja(k)))
-        add(f"{c} second half", c, (k, k), (.5, 0.), (1., .5), (proto.ja(k), proto.jb(k)))
+        c, a, b = f"D({k + 1})", proto.ja(k), proto.jb(k)
+        rows.append((f"{c} first half", c, (k, k), (0., .5), (.5, 1.), (b, a)))
+        rows.append((f"{c} second half", c, (k, k), (.5, 0.), (1., .5), (a, b)))
     return dataclasses.replace(
-        proto, edge_names=tuple(e_names), edge_circle_name=tuple(e_circ_names),
-        edge_circle=np.array(e_circ, np.int32).reshape(-1, 2),
-        edge_start=np.array(e_start, float).reshape(-1, 2),
-        edge_end=np.array(e_end, float).reshape(-1, 2),
-        edge_nodes=np.array(e_nodes, np.int32).reshape(-1, 2), edge_length=np.array(e_len))
+        proto, edge_names=tuple(r[0] for r in rows), edge_circle_name=tuple(r[1] for r in rows),
+        edge_circle=np.array([r[2] for r in rows], np.int32).reshape(-1, 2),
+        edge_start=np.array([r[3] for r in rows], float).reshape(-1, 2),
+        edge_end=np.array([r[4] for r in rows], float).reshape(-1, 2),
+        edge_nodes=np.array([r[5] for r in rows], np.int32).reshape(-1, 2),
+        edge_length=np.array([abs(r[4][0] - r[3][0]) + abs(r[4][1] - r[3][1]) for r in rows]))
 
 
 @dataclasses.dataclass(frozen=True, eq=False)
@@ -371,6 +377,8 @@ def _next_hops(xp, here, goal, n: int, policy: str):
 def _zigzag_moves(xp, node_i, node_f, net: Network):
     """Routes along the zigzag circle: ``(*batch, M - 1)`` moves, padded with stays."""
     cycle = net.zigzag_cycle()
+    if cycle is None:
+        raise ValueError(f"the zigzag rule does not close into one cycle for n = {net.n}")
     m = net.num_nodes
     hops = np.array([net.edge_between(cycle[k], cycle[(k + 1) % m], ccw_only=True)
                      for k in range(m)], np.int32)

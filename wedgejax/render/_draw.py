@@ -74,8 +74,9 @@ def arrowheads(ax: Axes, tails, heads, color: str, length: float = 0.05, width: 
     tip = heads[keep]
     base = tip - length * u
     tris = np.stack([tip, base + width * length * nrm, base - width * length * nrm], 1)
-    ax.add_collection(PolyCollection(tris, facecolors=color, edgecolors=color, linewidths=0.3,
-                                     zorder=zorder))
+    # The stub asks for a sequence of polygons; PolyCollection takes (P, 3, 2) arrays directly.
+    ax.add_collection(PolyCollection(tris, facecolors=color,  # type: ignore[arg-type]
+                                     edgecolors=color, linewidths=0.3, zorder=zorder))
 
 
 def polylines(ax: Axes, lines, color: str, lw: float = 0.8, zorder: float = 5,
@@ -113,15 +114,18 @@ def gamma(ax: Axes, n: int = 3, arrows: bool = True, labels: bool = True, color:
         if labels:
             phi = geo.pole_direction(k, n)
             center = np.array([np.cos(phi), np.sin(phi)])
-            ax.text(*(center * 1.0), str(k + 1), ha="center", va="center", fontsize=13,
+            x, y = center * 1.0
+            ax.text(float(x), float(y), str(k + 1), ha="center", va="center", fontsize=13,
                     color="#64748b", fontweight="bold")
-            ax.text(*(pole + 0.22 * center), f"p{subscript(k + 1)}", ha="center", va="center",
+            x, y = pole + 0.22 * center
+            ax.text(float(x), float(y), f"p{subscript(k + 1)}", ha="center", va="center",
                     fontsize=10, color=color)
         if thetas and k == 0:
             for th, name in ((0.25, "θ = ¼"), (0.75, "θ = ¾")):
                 xy = geo.gamma_xy(k, th, n)
-                ax.text(*(xy + 0.3 * (xy - _center(k, n))), name, fontsize=7, ha="center",
-                        va="center", color="#64748b")
+                x, y = xy + 0.3 * (xy - _center(k, n))
+                ax.text(float(x), float(y), name, fontsize=7, ha="center", va="center",
+                        color="#64748b")
     ax.plot(0, 0, "o", ms=6, color="black", zorder=4)
     if labels:
         ax.text(0.13, -0.16, "v", fontsize=11, ha="left", va="top")
@@ -148,7 +152,8 @@ def robots(ax: Axes, circle, angle, n: int = 3, alpha: float = 1.0, size: float 
             offset = 0.26 * inward / max(np.linalg.norm(inward), 1e-9)
             if np.linalg.norm(xy) < 1e-9:
                 offset = np.array([-0.28, 0.02]) if r == 0 else np.array([0.28, 0.02])
-            ax.text(*(xy + offset), "AB"[r] + suffix, fontsize=9, color=ROBOT_COLOR[r],
+            x, y = xy + offset
+            ax.text(float(x), float(y), "AB"[r] + suffix, fontsize=9, color=ROBOT_COLOR[r],
                     ha="center", va="center", alpha=alpha, zorder=9, fontweight="bold")
 
 
@@ -196,7 +201,7 @@ def flat(ax: Axes, n: int = 3, removed: bool = True, shade: bool = True, ticks: 
 
     squares = [(i, j) for i in range(n) for j in range(n)] if squares is None else squares
     for i, j in squares:
-        x0, y0 = geo.square_origin(i, gap), geo.square_origin(j, gap)
+        x0, y0 = float(geo.square_origin(i, gap)), float(geo.square_origin(j, gap))
         if shade:
             if i == j and removed:
                 ax.add_patch(Polygon([(x0, y0), (x0, y0 + 1), (x0 + 1, y0 + 1)],
@@ -217,8 +222,10 @@ def flat(ax: Axes, n: int = 3, removed: bool = True, shade: bool = True, ticks: 
     ax.set_aspect("equal")
     cols = sorted({i for i, _ in squares})
     rows = sorted({j for _, j in squares})
-    ax.set_xlim(geo.square_origin(cols[0], gap) - 0.08, geo.square_origin(cols[-1], gap) + 1.08)
-    ax.set_ylim(geo.square_origin(rows[0], gap) - 0.08, geo.square_origin(rows[-1], gap) + 1.08)
+    ax.set_xlim(float(geo.square_origin(cols[0], gap)) - 0.08,
+                float(geo.square_origin(cols[-1], gap)) + 1.08)
+    ax.set_ylim(float(geo.square_origin(rows[0], gap)) - 0.08,
+                float(geo.square_origin(rows[-1], gap)) + 1.08)
     if ticks:
         for axis, idx in (("x", cols), ("y", rows)):
             pos, names = [], []
@@ -331,14 +338,15 @@ def chain(ax: Axes, layout: geo.ChainLayout, edges=None, colors=None, lw: float 
                                                                 else "")
         if text:
             side = "left" if xy[0] > 0.3 else ("right" if xy[0] < -0.3 else "center")
-            ax.text(*(xy * 1.1), text, fontsize=6.5, ha=side, va="center", zorder=7,
+            x, y = xy * 1.1
+            ax.text(float(x), float(y), text, fontsize=6.5, ha=side, va="center", zorder=7,
                     color="#334155")
     if circle_labels:
         for name, text in circle_labels.items():
             if name in net.circles:
-                xy = layout.circle_center(name)
-                ax.text(*xy, text, fontsize=8, ha="center", va="center", color="#0f172a",
-                        zorder=7)
+                x, y = layout.circle_center(name)
+                ax.text(float(x), float(y), text, fontsize=8, ha="center", va="center",
+                        color="#0f172a", zorder=7)
     ax.set_aspect("equal")
     ax.set_xlim(-1.45, 1.45)
     ax.set_ylim(-1.45, 1.45)

@@ -257,7 +257,7 @@ def fig04_flat_product(fig: Figure) -> str:
     for i in range(N_CIRCLES):
         for j in range(N_CIRCLES):
             _identify_edges(ax, i, j)
-            x0, y0 = geo.square_origin(i), geo.square_origin(j)
+            x0, y0 = float(geo.square_origin(i)), float(geo.square_origin(j))
             ax.text(x0 + 0.5, y0 + 0.5, f"T({i + 1},{j + 1})", ha="center", va="center",
                     fontsize=9, color="#334155")
     return ("x = θ_A, y = θ_B; edges of one color and arrow are one circle: bottom/top of "
@@ -272,7 +272,7 @@ def fig05_flat_space(fig: Figure) -> str:
     for i in range(N_CIRCLES):
         for j in range(N_CIRCLES):
             _identify_edges(ax, i, j)
-            x0, y0 = geo.square_origin(i), geo.square_origin(j)
+            x0, y0 = float(geo.square_origin(i)), float(geo.square_origin(j))
             if i == j:
                 ax.text(x0 + 0.28, y0 + 0.72, r"$\theta_A<\theta_B$", ha="center", va="center",
                         fontsize=7)
@@ -860,7 +860,7 @@ def fig31_zigzag_gamma(fig: Figure) -> str:
 
 # -- s.6.3: the sample case ------------------------------------------------------------------------
 
-def _full_path(num: int = 401):
+def _full_path(num: int = 401) -> tuple[np.ndarray, np.ndarray]:
     from .._planner import plan_paths
 
     case = sample_case()

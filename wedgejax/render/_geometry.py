@@ -219,9 +219,13 @@ def zigzag_edges(net: Network) -> tuple[int, ...]:
     cycle = net.zigzag_cycle()
     if cycle is None:
         raise ValueError(f"the wedge of {net.n} circles has no zigzag circle (n = 3 only)")
-    moves = [net.edge_between(cycle[k], cycle[(k + 1) % len(cycle)], ccw_only=True)
-             for k in range(len(cycle))]
-    return tuple(m // 2 for m in moves)
+    edges = []
+    for k in range(len(cycle)):
+        move = net.edge_between(cycle[k], cycle[(k + 1) % len(cycle)], ccw_only=True)
+        if move is None:                # consecutive nodes of the cycle are always joined
+            raise ValueError(f"no ccw semicircle from node {cycle[k]} to the next of the cycle")
+        edges.append(move // 2)
+    return tuple(edges)
 
 
 def exterior_edges(net: Network) -> frozenset[int]:

@@ -8,8 +8,13 @@ from __future__ import annotations
 
 import dataclasses
 import functools
+from typing import TYPE_CHECKING
 
 import numpy as np
+
+if TYPE_CHECKING:
+    from .._planner import Plan
+    from .._space import Config
 
 __all__ = [
     "SAMPLE_PAIR", "SampleCase", "sample_case", "segment_samples", "traces", "grid_configs",
@@ -40,9 +45,9 @@ class SampleCase:
         t_edges: ``(S + 1,)`` the path parameter t at the segment boundaries (by length).
     """
 
-    start: object
-    goal: object
-    plan: object
+    start: Config
+    goal: Config
+    plan: Plan
     circle: np.ndarray
     seg_start: np.ndarray
     seg_end: np.ndarray
@@ -147,12 +152,12 @@ def square_grid_lines(i: int, j: int, lines: int = 9, num: int = 161, t: float =
     ang = np.empty((2, lines, num, 2))
     ang[0, :, :, 0], ang[0, :, :, 1] = u[:, None], s          # θ_A = const
     ang[1, :, :, 0], ang[1, :, :, 1] = s, u[:, None]          # θ_B = const
-    ang = ang.reshape(-1, num, 2)
-    gap = np.abs(ang[..., 0] - ang[..., 1])
+    flat = ang.reshape(-1, num, 2)                            # (2 * lines, num, 2)
+    gap = np.abs(flat[..., 0] - flat[..., 1])
     ok = np.minimum(gap, 1 - gap) > eps if i == j else np.ones(gap.shape, bool)
-    cfg = Config.of(np.broadcast_to(np.array([i, j]), ang.shape), np.mod(ang, 1.0))
+    cfg = Config.of(np.broadcast_to(np.array([i, j]), flat.shape), np.mod(flat, 1.0))
     moved = np.asarray(homotopy(cfg, jnp.asarray(t)).angle, float)
-    moved = np.where(ang == 1.0, 1.0, moved)                  # the far edge stays at θ = 1
+    moved = np.where(flat == 1.0, 1.0, moved)                 # the far edge stays at θ = 1
     polylines = []
     for line_ok, line in zip(ok, moved, strict=True):
         cuts = np.flatnonzero(np.diff(line_ok.astype(int)) != 0) + 1

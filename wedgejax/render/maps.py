@@ -58,8 +58,8 @@ RULES = ("rule 1 (U'): neither start nor goal is a special point",
 
 _SPECIAL = ("A special (node) point: one robot exactly at the junction v, or the two robots on "
             "different circles at equal distance from v (a cross centre).")
-_PREDICTED_BAND = dict(color=_SKY, alpha=0.6)
-_MISMATCH = dict(color=_VERMILLION, s=90, linewidths=2.2, zorder=6)
+_PREDICTED_BAND: dict[str, Any] = dict(color=_SKY, alpha=0.6)
+_MISMATCH: dict[str, Any] = dict(color=_VERMILLION, s=90, linewidths=2.2, zorder=6)
 _COLLISION = "#FFFFFF"
 
 # Font sizes (points): readable when the 1600 px proof picture is shown about 900 px wide.
@@ -169,7 +169,7 @@ def _frame(ax: Axes, n: int, title: str) -> None:
 
 def _legend(ax: Axes, handles: Sequence[Any]) -> None:
     """The legend under the axes, past the tick labels and x label; long labels wrapped."""
-    w, h = ax.get_figure().get_size_inches()
+    w, h = _figure_of(ax).get_size_inches()
     box = ax.get_position()
     for handle in handles:
         handle.set_label(_wrap(handle.get_label(), box.width * w + 0.1, _LEGEND_PT))
@@ -257,8 +257,8 @@ def _mark(ax: Axes, mask: np.ndarray, n: int, marker: str, **style: Any) -> None
     shown, (lo, hi, _, _) = _display(mask, n)
     r, c = np.nonzero(shown > 0)
     step = (hi - lo) / shown.shape[0]
-    colors = ({"facecolors": "none", "edgecolors": _MISMATCH["color"]} if marker == "o"
-              else {"color": _MISMATCH["color"]})
+    colors: dict[str, Any] = ({"facecolors": "none", "edgecolors": _MISMATCH["color"]}
+                              if marker == "o" else {"color": _MISMATCH["color"]})
     ax.scatter(lo + (c + 0.5) * step, lo + (r + 0.5) * step, marker=marker, s=_MISMATCH["s"],
                linewidths=_MISMATCH["linewidths"], zorder=_MISMATCH["zorder"], **colors,
                **style)
@@ -529,9 +529,10 @@ def goal_words(goal: str) -> str:
         ``"A on circle 2 at 0.35 turn, B on circle 3 at 0.80 turn"``; ``goal`` itself when it
         is not of that form.
     """
-    parts = [re.fullmatch(r"\s*([AB])\s*=\s*(\d+)\s*:\s*([0-9.eE+-]+)\s*", p)
-             for p in goal.split(",")]
-    if not parts or not all(parts):
+    matches = [re.fullmatch(r"\s*([AB])\s*=\s*(\d+)\s*:\s*([0-9.eE+-]+)\s*", p)
+               for p in goal.split(",")]
+    parts = [m for m in matches if m is not None]
+    if not parts or len(parts) != len(matches):
         return goal
     return ", ".join(f"{m[1]} on circle {m[2]} at {m[3]} turn" for m in parts)
 
@@ -660,6 +661,16 @@ def _rules_caption(images: Mapping[str, np.ndarray], goal: str, general: bool = 
 
 # -- figures -------------------------------------------------------------------------------------
 
+def _figure_of(ax: Axes) -> Figure:
+    """The figure ``ax`` is drawn on (a top-level Figure: the layout reads its size)."""
+    from matplotlib.figure import Figure
+
+    fig = ax.get_figure()
+    if not isinstance(fig, Figure):
+        raise TypeError(f"the axes must belong to a top-level Figure, got {type(fig).__name__}")
+    return fig
+
+
 def _new_figure(size: tuple[float, float]) -> Figure:
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
@@ -720,14 +731,19 @@ def _fit(fig: Figure, gap_in: float = 0.15) -> Figure:
     Everything above the captions' top moves up by the missing height (axes in inches kept, so
     the legends move with their axes).
     """
-    renderer = fig.canvas.get_renderer()
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    canvas = fig.canvas
+    if not isinstance(canvas, FigureCanvasAgg):
+        raise TypeError(f"the figure needs an Agg canvas, got {type(canvas).__name__}")
+    renderer = canvas.get_renderer()
     w, h = fig.get_size_inches()
     dpi = fig.dpi
     captions = [t for t in fig.texts if t.get_label() == "<caption>"]
     if not captions:
         return fig
     top = max(t.get_position()[1] for t in captions) * h              # inches from the bottom
-    legends = [ax.get_legend() for ax in fig.axes if ax.get_legend() is not None]
+    legends = [lg for ax in fig.axes if (lg := ax.get_legend()) is not None]
     low = min((lg.get_window_extent(renderer).y0 / dpi for lg in legends), default=top + gap_in)
     extra = top + gap_in - low
     if extra <= 0:
@@ -748,7 +764,7 @@ def _fit(fig: Figure, gap_in: float = 0.15) -> Figure:
 
 def _colorbar(ax: Axes, im: Any) -> None:
     """A slim colorbar right of a flat picture (past its circle labels)."""
-    fig = ax.get_figure()
+    fig = _figure_of(ax)
     box = ax.get_position()
     w, _ = fig.get_size_inches()
     cax = fig.add_axes((box.x1 + 0.42 / w, box.y0 + 0.1 * box.height, 0.14 / w, 0.8 * box.height),

@@ -344,15 +344,15 @@ def _next_hops(xp, here, goal, n: int, policy: str):
     back = 1 if policy == "shortest" else 2        # move id of a return to a j-point, mod 4
     here_cc, goal_cc = here - 2 * n, goal - 2 * n
     row, col = here_cc // max(n - 1, 1), here_cc % max(n - 1, 1)
-    x, y = row, col + (col >= row)                 # CC(x, y) at ``here``
+    x, y = row, col + (col >= row).astype(np.int32)    # CC(x, y) at ``here``
     g_row, g_col = goal_cc // max(n - 1, 1), goal_cc % max(n - 1, 1)
     gx = xp.where(goal < n, goal, g_row)           # circle of A at ``goal`` (JA, CC)
-    gy = xp.where(goal < 2 * n, goal - n, g_col + (g_col >= g_row))   # of B (JB, CC)
+    gy = xp.where(goal < 2 * n, goal - n, g_col + (g_col >= g_row).astype(np.int32))  # of B
     k = xp.where(here < n, here, here - n)         # the circle of a j-point ``here``
     other = (k == 0).astype(np.int32)              # the smallest circle but k
 
     def cc(i, j):                                  # CC(i, j) - 2n, for i != j
-        return i * (n - 1) + j - (j > i)
+        return i * (n - 1) + j - (j > i).astype(np.int32)
 
     # From JA(k): B enters circle y (to reach CC(·, y) or JB(y)), or the smallest other circle
     # (to reach another JA); where y = k, A leaves through D(k) instead.

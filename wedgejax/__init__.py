@@ -8,16 +8,6 @@ on each of three domains U', V', W'. See ``SPEC.md`` of the project for every co
 Layout (as in the paper): space → retraction → network → planner → domains → analyzer → figures.
 """
 
-from ._analyze import (
-    AnalysisResult,
-    Directions,
-    analyze_pairs,
-    jump,
-    make_directions,
-    run_analysis,
-    scaling,
-    summarize,
-)
 from ._differentiable import COSTS, path_cost, plan_length, time_at_unit_speed, travelled_length
 from ._explain import DOMAIN_NAMES, explain
 from ._homology import betti_numbers, topological_complexity
@@ -43,7 +33,6 @@ from ._planner import (
 )
 from ._refine import Refined, RefineStatus, path_clearance, refine
 from ._retract import homotopy, retract
-from ._sampling import random_pairs, slice_grid, targeted_pairs
 from ._space import (
     Config,
     Status,
@@ -55,6 +44,19 @@ from ._space import (
     status,
     validate,
     vertex_distance,
+)
+from .analysis import (
+    AnalysisResult,
+    Directions,
+    analyze_pairs,
+    jump,
+    make_directions,
+    random_pairs,
+    run_analysis,
+    scaling,
+    slice_grid,
+    summarize,
+    targeted_pairs,
 )
 from .render import FIGURES, render_figures
 

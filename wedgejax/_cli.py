@@ -29,20 +29,6 @@ def _plan(args: argparse.Namespace) -> int:
     return 0
 
 
-def _analyze(args: argparse.Namespace) -> int:
-    from ._analyze import run_analysis
-
-    summary = run_analysis(out=args.out, resolution=args.resolution, pairs=args.pairs,
-                           seed=args.seed, n_circles=args.circles)
-    print(f"{summary['samples']:,} pairs analyzed, {summary['discontinuous']:,} discontinuous; "
-          f"precision {summary['precision']:.4f}, recall {summary['recall']:.4f} against the "
-          "predicted set (exactly one robot at v)")
-    print(f"largest jump/δ at cross-center node points {summary['removable_max_ratio']:.3g}; "
-          + ", ".join(f"inside {d}' {summary[d]:.3g}" for d in "UVW" if d in summary))
-    print(f"maps and summary.json written to {args.out}")
-    return 0
-
-
 def _figures(args: argparse.Namespace) -> int:
     from .render import render_figures
 
@@ -61,13 +47,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--route", choices=("zigzag", "shortest"), default=None,
                    help="route policy (default: zigzag for n = 3, shortest otherwise)")
     p.set_defaults(func=_plan)
-    a = sub.add_parser("analyze", help="measure the planner's discontinuity set, write maps")
-    a.add_argument("--out", required=True, help="output folder")
-    a.add_argument("--resolution", type=int, default=256, help="grid points per square side")
-    a.add_argument("--pairs", type=int, default=10**6, help="random pairs over X × X")
-    a.add_argument("--seed", type=int, default=0)
-    a.add_argument("--circles", type=int, default=3)
-    a.set_defaults(func=_analyze)
+    from .analysis import _command
+
+    _command.configure(sub)
     f = sub.add_parser("figures", help="regenerate the paper's figures headlessly")
     f.add_argument("--out", required=True, help="output folder")
     f.add_argument("--only", default=None, help="comma-separated figure numbers, e.g. 9,13")

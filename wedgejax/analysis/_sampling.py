@@ -1,4 +1,4 @@
-"""Samplers of pairs (P_i, P_f) ∈ X × X for the continuity analyzer (SPEC s.5).
+"""Samplers of pairs (P_i, P_f) ∈ X × X for the continuity analyzer.
 
 - :func:`slice_grid`: one endpoint fixed, the other over the flat picture of X (all n² squares,
   ``resolution`` points per square side, θ = k/R, so the vertex lines θ = 0 are sampled exactly);
@@ -19,8 +19,8 @@ import jax
 import jax.numpy as jnp
 import numpy as np
 
-from ._space import Config, collides
-from ._types import Array, Bool, Int
+from .._space import Config, collides
+from .._types import Array, Bool, Int
 
 __all__ = ["slice_grid", "random_pairs", "targeted_pairs", "TARGETS", "GENERIC_GOAL",
            "NODE_GOAL", "STEEP_RANGE", "CROSS_RANGE"]
@@ -195,7 +195,7 @@ def targeted_pairs(kind: str, num: int, key, n_circles: int = 3, index_offset: i
     - ``"vertex"``: one endpoint (P_i or P_f, uniform) has exactly one robot at v (the preimage
       of a j-point), the other endpoint is uniform: the predicted discontinuities;
     - ``"cross"``: one endpoint is a cross-center preimage (different circles, α = β > 0, exact
-      in floating point): node points the SPEC predicts removable;
+      in floating point): node points predicted removable;
     - ``"steep"``: one endpoint has both robots near v (:data:`STEEP_RANGE`): continuous but steep;
     - ``"U"``, ``"V"``, ``"W"``: no endpoint, one endpoint (uniform), both endpoints node points
       (each a j-point or a cross-center preimage with probability ½), i.e. pairs in U', V', W'.

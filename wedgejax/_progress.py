@@ -1,0 +1,79 @@
+"""Progress of a job of several stages: one bar per stage, or plain log lines off a terminal.
+
+Each stage is titled "stage k of N: name". The bar starts after the stage's first update, so the
+time spent compiling before it does not enter its rate or ETA; a terminal gets a tqdm bar, any
+other stream a few plain lines (start, every tenth, end).
+"""
+
+from __future__ import annotations
+
+import sys
+import time
+from typing import IO, Any
+
+__all__ = ["Stages"]
+
+
+class _Stage:
+    def __init__(self, stages: Stages, k: int, name: str, total: int):
+        self.title = f"stage {k} of {stages.count}: {name}"
+        self.total, self.done, self.stages = int(total), 0, stages
+        self.bar: Any = None
+        self.t0 = time.perf_counter()
+        self.next_line = 0.1
+        stages.line(f"{self.title}: {self.total:,} pairs"
+                    + (" (compiling first)" if stages.tty and total else ""))
+
+    def update(self, n: int) -> None:
+        """Count ``n`` more pairs done."""
+        self.done += int(n)
+        if self.stages.tty:
+            if self.bar is None:
+                from tqdm.auto import tqdm
+
+                self.bar = tqdm(total=self.total, initial=self.done, desc=self.title,
+                                unit="pair", leave=False, file=self.stages.stream)
+            else:
+                self.bar.update(int(n))
+        elif self.total and self.done / self.total >= self.next_line and self.done < self.total:
+            self.stages.line(f"{self.title}: {self.done:,} of {self.total:,} pairs")
+            self.next_line = (int(10 * self.done / self.total) + 1) / 10
+
+    def close(self) -> None:
+        """End the stage with a line saying its time."""
+        if self.bar is not None:
+            self.bar.close()
+        self.stages.line(f"{self.title}: done, {self.done:,} pairs in "
+                         f"{time.perf_counter() - self.t0:.1f} s")
+
+    def __enter__(self) -> _Stage:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+
+class Stages:
+    """The stages of a job, shown on ``stream`` (default stderr) when ``enabled``.
+
+    Args:
+        count: the number N of stages.
+        enabled: False shows nothing.
+        stream: where to write; a terminal gets bars, anything else plain lines.
+    """
+
+    def __init__(self, count: int, enabled: bool = True, stream: IO[str] | None = None):
+        self.count, self.enabled = int(count), bool(enabled)
+        self.stream = sys.stderr if stream is None else stream
+        self.tty = self.enabled and bool(getattr(self.stream, "isatty", lambda: False)())
+        self.k = 0
+
+    def line(self, text: str) -> None:
+        """Write one line (when enabled)."""
+        if self.enabled:
+            print(text, file=self.stream, flush=True)
+
+    def stage(self, name: str, total: int) -> _Stage:
+        """Start the next stage, of ``total`` pairs; use as a context manager."""
+        self.k += 1
+        return _Stage(self, self.k, name, total)

@@ -1,0 +1,77 @@
+"""The continuity analyzer: measure where the planner's path map jumps.
+
+The planner is a map s : X × X → P(X), (P_i, P_f) ↦ path, given to the analyzer as a function
+``paths_fn(start, goal) → Config (N, K, 2)`` sampling each path at t_k = k/(K − 1). For a pair
+and a size δ the **jump** is
+
+    J(δ) = max_d max_k d_X( s(P_i, P_f)(t_k), s(P_i', P_f')(t_k) ),
+
+where (P_i', P_f') is the pair moved by δ along direction d (distance δ in the sup metric of
+X × X) and d_X is :func:`~wedgejax.config_distance`. A direction moves each robot of each
+perturbed endpoint by a signed length δ·u along Γ (|u| ≤ 1, max |u| = 1); a robot that sits at
+v or crosses it continues on a chosen circle, on the side given by the sign
+(:class:`Directions`, :func:`make_directions`). A move whose motion could collide is skipped:
+close in the metric, such a pair is not close along X.
+
+**Verdict** (:func:`judge`). With δ_1 > δ_2 the two smallest sizes, a pair is
+*discontinuous* when
+
+    J(δ_2) ≥ κ·δ_2   and   J(δ_2) ≥ √(δ_2/δ_1) · J(δ_1),
+
+i.e. the jump is well above the δ scale and does not shrink like δ (its scaling exponent
+log(J(δ_1)/J(δ_2)) / log(δ_1/δ_2) is below ½: 0 for a jump, 1 for a Lipschitz map). A single
+threshold on J cannot work: near (v, v) the map is continuous but steep (λ = ½/max(α, β) blows
+up), so J(δ) is large there but still shrinks linearly with δ.
+
+**Restricted perturbations** (``restricted=True``) stay inside the pair's domain U', V', W'
+(paper s.6): a robot at v of a j-point preimage stays at v; at a cross-center preimage B follows
+A at the same distance to v (α = β kept exactly); no robot reaches or crosses v; directions that
+leave the domain anyway are discarded.
+
+**Predicted set** (for precision and recall only): a perturbed endpoint with exactly one robot
+within δ_2 of v — the detector's resolution, since an axis move carries a robot that close
+across v; on the slice grids this is exactly θ = 0.
+
+Modules: ``_options`` (:class:`AnalysisOptions`), ``_directions``, ``_moves`` (the perturbation
+moves), ``_kernel`` (the jitted chunk stages), ``_runner`` (chunks over devices, the adaptive
+measurement), ``_result`` (:class:`AnalysisResult`, :func:`summarize`), ``_measure``
+(:func:`jump`, :func:`analyze_pairs`), ``_sampling``, ``_checkpoint`` (the output folder),
+``_distributed``, ``_job`` (:func:`run_analysis`), ``_command`` (``wedgejax analyze``). Nothing
+here draws: the maps are :mod:`wedgejax.render.maps`'s.
+"""
+
+from ._directions import Directions, make_directions, twins
+from ._job import SCALING_PAIRS, AnalysisRun, run_analysis, scaling
+from ._kernel import judge
+from ._measure import PathsFn, analyze_pairs, default_paths_fn, jump
+from ._options import (
+    AXIS_CIRCLES,
+    CHUNK_SIZE,
+    CROSS_CENTER,
+    DELTAS,
+    GENERIC,
+    JPOINT,
+    KAPPA,
+    NUM_SAMPLES,
+    AnalysisOptions,
+)
+from ._result import AnalysisResult, Tally, summarize
+from ._sampling import (
+    CROSS_RANGE,
+    GENERIC_GOAL,
+    NODE_GOAL,
+    STEEP_RANGE,
+    TARGETS,
+    random_pairs,
+    slice_grid,
+    targeted_pairs,
+)
+
+__all__ = [
+    "AnalysisOptions", "AnalysisResult", "AnalysisRun", "Directions", "PathsFn", "Tally",
+    "analyze_pairs", "default_paths_fn", "judge", "jump", "make_directions", "run_analysis",
+    "scaling", "summarize", "twins", "random_pairs", "slice_grid", "targeted_pairs",
+    "AXIS_CIRCLES", "CHUNK_SIZE", "DELTAS", "KAPPA", "NUM_SAMPLES", "GENERIC", "JPOINT",
+    "CROSS_CENTER", "SCALING_PAIRS", "TARGETS", "GENERIC_GOAL", "NODE_GOAL", "STEEP_RANGE",
+    "CROSS_RANGE",
+]

@@ -1,0 +1,130 @@
+"""``wedgejax analyze``: the analyzer's command (options, the run, the maps, the report)."""
+
+from __future__ import annotations
+
+import argparse
+import os
+import shutil
+import sys
+import tempfile
+import time
+from typing import Any
+
+from ._options import CHUNK_SIZE
+
+__all__ = ["configure", "run"]
+
+_HELP = "measure the planner's discontinuity set, write summary.json and maps"
+
+
+def _integer(low: int, high: int | None = None):
+    def parse(text: str) -> int:
+        try:
+            value = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"not an integer: {text!r}") from None
+        if value < low or (high is not None and value > high):
+            span = f"{low} … {high}" if high is not None else f">= {low}"
+            raise argparse.ArgumentTypeError(f"must be {span}, got {value}")
+        return value
+    return parse
+
+
+def configure(sub: argparse._SubParsersAction) -> argparse.ArgumentParser:
+    """Add the ``analyze`` subcommand to the subparsers ``sub``; returns its parser."""
+    a = sub.add_parser("analyze", help=_HELP, description=_HELP + ". A rerun of the same "
+                       "command resumes an interrupted run, or reprints a finished one.",
+                       formatter_class=argparse.ArgumentDefaultsHelpFormatter)
+    a.add_argument("--out", required=True, help="output folder (new, empty, or this run's)")
+    a.add_argument("--resolution", type=_integer(1), default=256,
+                   help="slice grid points per square side")
+    a.add_argument("--pairs", type=_integer(0), default=10**6, help="random pairs over X × X")
+    a.add_argument("--targeted", type=_integer(0), default=8192,
+                   help="pairs of each targeted group (vertex, cross, steep, U, V, W)")
+    a.add_argument("--seed", type=_integer(-2**63, 2**63 - 1), default=0,
+                   help="seed of every random draw (pairs and directions)")
+    a.add_argument("--circles", type=_integer(2), default=3, help="number of circles n")
+    a.add_argument("--chunk-size", type=_integer(1), default=CHUNK_SIZE, help="pairs per chunk")
+    a.add_argument("--full", action="store_true",
+                   help="measure every pair at every δ (default: the larger δ only where the "
+                        "verdict needs it; the verdict is the same)")
+    a.add_argument("--restart", action="store_true",
+                   help="discard an analysis with other options found in --out")
+    a.add_argument("--no-maps", action="store_true", help="write no PNG maps")
+    g = a.add_argument_group("several processes (jax.distributed; SLURM and Open MPI are "
+                             "detected without these)")
+    g.add_argument("--coordinator", default=None, help="HOST:PORT of process 0")
+    g.add_argument("--num-processes", type=_integer(1), default=None, help="processes")
+    g.add_argument("--process-id", type=_integer(0), default=None, help="this process's index")
+    a.set_defaults(func=run)
+    return a
+
+
+def _maps(out: str, run: Any, n: int) -> list[str]:
+    """Draw the maps aside, then move them into ``out``; their names."""
+    from wedgejax.render.maps import save_maps
+
+    tmp = tempfile.mkdtemp(prefix=".maps-", dir=out)
+    try:
+        files = save_maps(tmp, run.slices, run.summary, n_circles=n)
+        names = [os.path.basename(f) for f in files]
+        for name in names:
+            os.replace(os.path.join(tmp, name), os.path.join(out, name))
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+    return names
+
+
+def _report(out: str, summary: dict[str, Any], state: str) -> None:
+    if state == "done":
+        print(f"{out} holds a finished analysis with these options; its verdict:")
+    precision, recall = summary["precision"], summary["recall"]
+    print(f"{summary['samples']:,} pairs analyzed, {summary['discontinuous']:,} discontinuous; "
+          f"precision {precision if precision is None else f'{precision:.4f}'}, recall "
+          f"{recall if recall is None else f'{recall:.4f}'} against the predicted set "
+          "(exactly one robot at v)")
+    ratios = [(f"at cross-center node points {summary['removable_max_ratio']:.3g}"
+               if summary["removable_max_ratio"] is not None else None)]
+    ratios += [f"inside {d}' {summary[d]:.3g}" for d in "UVW" if summary.get(d) is not None]
+    print("largest jump/δ " + ", ".join(r for r in ratios if r))
+    print("files:")
+    for name in ["summary.json", *summary.get("maps", []), "manifest.json", "chunks/"]:
+        print(f"  {os.path.join(out, name)}")
+
+
+def _start_processes(args: argparse.Namespace) -> None:
+    from . import _distributed
+
+    explicit = (args.coordinator, args.num_processes, args.process_id)
+    if any(x is not None for x in explicit) or _distributed.cluster_detected():
+        _distributed.initialize(*explicit)
+
+
+def run(args: argparse.Namespace) -> int:
+    """Run ``wedgejax analyze`` with parsed ``args``; returns the exit status (2: bad input)."""
+    try:
+        _start_processes(args)
+        from ._job import run_analysis
+        from ._options import AnalysisOptions
+
+        run_ = run_analysis(args.out, args.resolution, args.pairs, args.seed, args.circles,
+                            targeted=args.targeted, restart=args.restart,
+                            options=AnalysisOptions(chunk_size=args.chunk_size,
+                                                    adaptive=not args.full),
+                            progress=True)
+        if run_.summary is None:
+            return 0
+        summary = run_.summary
+        if not args.no_maps and not all(os.path.isfile(os.path.join(args.out, m))
+                                        for m in summary.get("maps", ["-"])):
+            from ._checkpoint import RunFolder
+
+            t0 = time.perf_counter()
+            summary["maps"] = _maps(args.out, run_, args.circles)
+            summary["timings"]["maps"] = round(time.perf_counter() - t0, 3)
+            RunFolder(args.out, {}).write_summary(summary)
+    except (ValueError, OSError) as err:
+        print(f"wedgejax analyze: error: {err}", file=sys.stderr)
+        return 2
+    _report(args.out, summary, run_.state)
+    return 0

@@ -1,0 +1,69 @@
+"""Running over several processes with ``jax.distributed``: start-up, the process grid, barriers.
+
+Each process measures its own segments on its own devices and writes them to the shared output
+folder; process 0 waits for all at a barrier and reads them. No per-pair data travels through
+collectives, so the processes need a shared file system and a barrier, nothing else.
+"""
+
+from __future__ import annotations
+
+import os
+
+import jax
+
+__all__ = ["initialize", "process", "barrier", "cluster_detected"]
+
+
+def cluster_detected() -> bool:
+    """True inside a SLURM job step or an Open MPI launch of more than one task."""
+    env = os.environ
+    tasks = env.get("SLURM_NTASKS") or env.get("SLURM_NPROCS")
+    if env.get("SLURM_JOB_ID") and tasks and tasks.isdigit() and int(tasks) > 1:
+        return True
+    size = env.get("OMPI_COMM_WORLD_SIZE", "")
+    return size.isdigit() and int(size) > 1
+
+
+def initialize(coordinator: str | None = None, num_processes: int | None = None,
+               process_id: int | None = None, timeout: int = 300) -> None:
+    """Join the processes of a run (``jax.distributed.initialize``), CPU collectives on gloo.
+
+    With no arguments the cluster's environment (SLURM, Open MPI) gives them. Must run before
+    any JAX computation.
+
+    Args:
+        coordinator: ``HOST:PORT`` of process 0.
+        num_processes: the number of processes.
+        process_id: this process's index, 0 … ``num_processes`` − 1.
+        timeout: seconds to wait for every process to join.
+
+    Raises:
+        ValueError: an incomplete or out-of-range set of arguments.
+    """
+    given = [coordinator is not None, num_processes is not None, process_id is not None]
+    if any(given) and not all(given):
+        raise ValueError("pass all of --coordinator, --num-processes and --process-id, or none")
+    if all(given):
+        if not (isinstance(num_processes, int) and num_processes >= 1):
+            raise ValueError(f"--num-processes must be >= 1, got {num_processes}")
+        if not (isinstance(process_id, int) and 0 <= process_id < num_processes):
+            raise ValueError(f"--process-id must be in 0 … {num_processes - 1}, got {process_id}")
+        host, _, port = str(coordinator).rpartition(":")
+        if not host or not port.isdigit():
+            raise ValueError(f"--coordinator must be HOST:PORT, got {coordinator!r}")
+    jax.config.update("jax_cpu_collectives_implementation", "gloo")
+    jax.distributed.initialize(coordinator, num_processes, process_id,
+                               initialization_timeout=timeout)
+
+
+def process() -> tuple[int, int]:
+    """``(index, count)`` of this process among the processes of the run."""
+    return jax.process_index(), jax.process_count()
+
+
+def barrier(name: str) -> None:
+    """Wait until every process of the run reaches the barrier ``name`` (no-op alone)."""
+    if jax.process_count() > 1:
+        from jax.experimental import multihost_utils
+
+        multihost_utils.sync_global_devices(name)

@@ -1,0 +1,325 @@
+"""The analyzer's main job: sample, measure, judge and summarize, checkpointed, over processes.
+
+Each sample group is cut into segments of consecutive chunks; a segment is measured by one
+process (round robin over all segments) and written to ``chunks/`` of the output folder
+(:class:`~wedgejax.analysis._checkpoint.RunFolder`). Process 0 waits for every process, reads
+the segments back one at a time and folds them into the summary (:class:`Tally`), so the
+per-pair results of the random groups are never all in memory. A segment's results depend only
+on the indices of its pairs, so the summary is the same for any number of processes, devices,
+or interruptions.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import functools
+import math
+import os
+import time
+from collections.abc import Callable, Mapping, Sequence
+from typing import Any, NamedTuple
+
+import jax
+import jax.numpy as jnp
+import numpy as np
+
+from .. import _progress
+from .._space import Config
+from . import _distributed, _sampling
+from ._checkpoint import RunFolder
+from ._measure import PathsFn, default_paths_fn, jump
+from ._options import AnalysisOptions
+from ._result import AnalysisResult, Tally
+from ._runner import run_chunks
+
+__all__ = ["run_analysis", "scaling", "AnalysisRun", "SCALING_PAIRS", "SEGMENT_CHUNKS"]
+
+SCALING_PAIRS = {
+    "vertex (A at v)": ("A=1:0,B=2:0.3", "A=2:0.6,B=1:0.2"),
+    "cross center (α = β)": ("A=1:0.3,B=2:0.3", "A=2:0.6,B=1:0.2"),
+    "generic": ("A=1:0.2,B=2:0.7", "A=2:0.4,B=2:0.9"),
+    "near (v, v)": ("A=1:0.001,B=2:0.002", "A=2:0.6,B=1:0.2"),
+}
+"""Representative pairs of the scaling figure, J(δ) over a sweep of δ (circles 1, 2: any n)."""
+
+SCALING_DELTAS = tuple(10.0 ** -k for k in range(1, 7))
+
+SEGMENT_CHUNKS = 64
+"""Chunks per checkpointed segment (the unit a process measures and writes)."""
+
+BYTES_PER_SLICE_PAIR = 320
+"""An upper estimate of the memory a slice pair needs while it is measured and drawn."""
+
+
+class AnalysisRun(NamedTuple):
+    """What :func:`run_analysis` returns: the ``summary`` (None on processes other than 0),
+    the slice results ``slices`` (name → (result, resolution, P_f text)) for the maps, and the
+    ``state`` the folder was found in: ``"new"``, ``"resume"`` or ``"done"``."""
+
+    summary: dict[str, Any] | None
+    slices: dict[str, tuple[AnalysisResult, int, str]]
+    state: str
+
+
+def _stack(texts: Sequence[str]) -> Config:
+    cfgs = [Config.parse(t) for t in texts]
+    return Config.of(np.stack([c.circle for c in cfgs]), np.stack([c.angle for c in cfgs]))
+
+
+def scaling(pairs: Mapping[str, tuple[str, str]] | None = None,
+            deltas: Sequence[float] = SCALING_DELTAS, **kwargs: Any) -> dict[str, Any]:
+    """J(δ) of a few named pairs over a sweep of δ (default :data:`SCALING_PAIRS`).
+
+    A jump flat in δ is a discontinuity, slope 1 is continuity. The sweep is measured two sizes
+    per call of :func:`jump`.
+
+    Args:
+        pairs: name → (P_i text, P_f text).
+        deltas: an even number of sizes, decreasing in each consecutive two.
+        **kwargs: passed to :func:`jump`.
+
+    Returns:
+        ``{"deltas": [...], "jump": {name: [...]}}``.
+
+    Raises:
+        ValueError: an odd number of sizes.
+    """
+    pairs = SCALING_PAIRS if pairs is None else pairs
+    start = _stack([a for a, _ in pairs.values()])
+    goal = _stack([b for _, b in pairs.values()])
+    deltas = [float(d) for d in deltas]
+    if len(deltas) % 2:
+        raise ValueError("the sweep is measured two sizes at a time: pass an even number")
+    jumps = np.concatenate([np.asarray(jump(start, goal, (d1, d2), **kwargs))
+                            for d1, d2 in zip(deltas[::2], deltas[1::2], strict=True)], -1)
+    return {"deltas": deltas,
+            "jump": {name: [float(x) for x in row]
+                     for name, row in zip(pairs, jumps, strict=True)}}
+
+
+@dataclasses.dataclass(frozen=True)
+class _Group:
+    name: str
+    num: int
+    perturb: str
+    restricted: bool
+    pairs: Callable[[int, int], tuple[Config, Config]]
+
+
+def _host(c: Config) -> Config:
+    return Config(np.asarray(c.circle), np.asarray(c.angle))
+
+
+def _drawn(kind: str, key, n: int, width: int) -> Callable[[int, int], tuple[Config, Config]]:
+    """Pairs ``lo … hi − 1`` of a sampler, drawn a chunk at a time (one compiled shape)."""
+    def pairs(lo: int, hi: int) -> tuple[Config, Config]:
+        if kind == "random":
+            s, g = _sampling.random_pairs(width, key, n, index_offset=lo)
+        else:
+            s, g = _sampling.targeted_pairs(kind, width, key, n, index_offset=lo)
+        return _host(s)[:hi - lo], _host(g)[:hi - lo]
+    return pairs
+
+
+def _groups(resolution: int, pairs: int, targeted: int, n: int, node_slice: bool, key,
+            width: int) -> tuple[list[_Group], dict[str, tuple[str, int]]]:
+    """The sample groups of :func:`run_analysis` and the slices among them."""
+    k_random, k_target = jax.random.split(key)
+    slices = {"slice": (_sampling.GENERIC_GOAL, resolution)}
+    if node_slice:
+        slices["node_slice"] = (_sampling.NODE_GOAL, max(1, resolution // 2))
+    groups = []
+    for name, (text, res) in slices.items():
+        s, g, _ = _sampling.slice_grid(Config.parse(text), res, n)
+        s, g = _host(s), _host(g)
+        groups.append(_Group(name, s.shape[0], "start", False,
+                             lambda lo, hi, s=s, g=g: (s[lo:hi], g[lo:hi])))
+    groups.append(_Group("random", pairs, "both", False, _drawn("random", k_random, n, width)))
+    for t, kind in enumerate(_sampling.TARGETS):
+        groups.append(_Group(kind, targeted, "both", kind in ("U", "V", "W"),
+                             _drawn(kind, jax.random.fold_in(k_target, t), n, width)))
+    return groups, slices
+
+
+def _check_sizes(resolution: int, pairs: int, targeted: int, seed: int, n: int) -> None:
+    for name, value, low in (("resolution", resolution, 1), ("pairs", pairs, 0),
+                             ("targeted", targeted, 0), ("n_circles", n, 2)):
+        if not isinstance(value, int | np.integer) or isinstance(value, bool) or value < low:
+            raise ValueError(f"{name} must be an integer >= {low}, got {value!r}")
+    if not isinstance(seed, int | np.integer) or not -2**63 <= seed < 2**63:
+        raise ValueError(f"seed must be an integer in -2**63 … 2**63 - 1, got {seed!r}")
+    side = n * resolution
+    need = BYTES_PER_SLICE_PAIR * (side**2 + (n * max(1, resolution // 2))**2)
+    have = os.sysconf("SC_PHYS_PAGES") * os.sysconf("SC_PAGE_SIZE")
+    if need > have:
+        raise ValueError(f"resolution {resolution} needs about {need / 2**30:,.0f} GiB for its "
+                         f"{side**2:,}-pixel slices, more than this machine's "
+                         f"{have / 2**30:,.0f} GiB: lower the resolution")
+
+
+def _manifest(options: AnalysisOptions, paths_fn, **job: Any) -> dict[str, Any]:
+    name = "default" if paths_fn is None else getattr(paths_fn, "__qualname__", repr(paths_fn))
+    return {"format": 1, "options": options.to_json(), **job, "paths_fn": name,
+            "float": str(jnp.result_type(float))}
+
+
+def _measure_groups(folder: RunFolder, groups: list[_Group], options: AnalysisOptions, k_dirs,
+                    paths_fn, segment: int, stages: _progress.Stages) -> dict[str, float]:
+    """Measure and write this process's missing segments of every group; their timings."""
+    pid, count = _distributed.process()
+    timings, offset = {}, 0
+    for g, group in enumerate(groups):
+        opts = options.replace(perturb=group.perturb, restricted=group.restricted)
+        num_seg = max(1, math.ceil(group.num / segment))
+        done = folder.done(group.name)
+        mine = [j for j in range(num_seg) if (offset + j) % count == pid and j not in done]
+        offset += num_seg
+        size = sum(min(group.num, (j + 1) * segment) - j * segment for j in mine)
+        t0 = time.perf_counter()
+        with stages.stage(group.name, size) as stage:
+            for j in mine:
+                chunks = range(j * segment // options.chunk_size,
+                               math.ceil(min(max(group.num, 1), (j + 1) * segment)
+                                         / options.chunk_size))
+                parts = [r for _, r in run_chunks(group.pairs, group.num, opts,
+                                                  jax.random.fold_in(k_dirs, g), paths_fn,
+                                                  todo=chunks, update=stage.update)]
+                folder.write(group.name, j, AnalysisResult.concatenate(parts))
+        if mine:
+            timings[group.name] = time.perf_counter() - t0
+    return timings
+
+
+def _gather(folder: RunFolder, groups: list[_Group], segment: int, slices: Mapping[str, Any]
+            ) -> tuple[dict[str, Tally], dict[str, AnalysisResult]]:
+    """Read every segment back: the tally of each group, the results of the slices."""
+    tallies, kept = {}, {}
+    for group in groups:
+        num_seg = max(1, math.ceil(group.num / segment))
+        missing = sorted(set(range(num_seg)) - folder.done(group.name))
+        if missing:
+            raise RuntimeError(f"segment {missing[0]} of {group.name} is missing in "
+                               f"{folder.out}: a process stopped early; run again to resume")
+        tallies[group.name] = functools.reduce(
+            Tally.merge, (Tally.of(folder.read(group.name, j)) for j in range(num_seg)))
+        if group.name in slices:
+            kept[group.name] = AnalysisResult.concatenate(
+                [folder.read(group.name, j) for j in range(num_seg)])
+    return tallies, kept
+
+
+def _summary(tallies: Mapping[str, Tally], groups: list[_Group], options: AnalysisOptions,
+             job: Mapping[str, Any], k: int, sweep: dict, timings: Mapping[str, float],
+             slices: Mapping[str, tuple[str, int]]) -> dict[str, Any]:
+    """The contents of ``summary.json`` (:func:`run_analysis`)."""
+    summary = functools.reduce(Tally.merge, tallies.values()).summary()
+    num_dirs = {g.name: options.replace(perturb=g.perturb).num_directions for g in groups}
+    total = sum(g.num for g in groups)
+    measured = timings.get("measured")
+    random = timings.get("random")
+    summary.update({
+        "directions": num_dirs, "random_directions": options.directions,
+        "axis_circles": options.axis_circles, "num_samples": k,
+        "seed": job["seed"], "n_circles": options.n_circles, "resolution": job["resolution"],
+        "pairs": job["pairs"], "targeted": job["targeted"], "kappa": options.kappa,
+        "chunk_size": options.chunk_size, "adaptive": options.adaptive,
+        "devices": len(jax.devices()), "processes": jax.process_count(),
+        "backend": jax.default_backend(), "dtype": str(jnp.result_type(float)),
+        "slice_goals": {name: text for name, (text, _) in slices.items()},
+        "total_pairs": total,
+        "pairs_per_second": total / measured if measured else None,
+        "random_pairs_per_second": job["pairs"] / random if random else None,
+        "random_directions_per_second": job["pairs"] * len(options.deltas)
+        * num_dirs["random"] / random if random else None,
+        "groups": {name: {key: v for key, v in t.summary(examples=3).items() if key != "deltas"}
+                   for name, t in tallies.items()},
+        "scaling": sweep,
+    })
+    return summary
+
+
+def _key(seed: int):
+    return jax.random.PRNGKey(seed)
+
+
+def run_analysis(out: str | os.PathLike, resolution: int = 256, pairs: int = 10**6,
+                 seed: int = 0, n_circles: int = 3, *, targeted: int = 8192,
+                 options: AnalysisOptions | None = None, paths_fn: PathsFn | None = None,
+                 node_slice: bool = True, restart: bool = False, progress: bool = True,
+                 segment_chunks: int = SEGMENT_CHUNKS, **changes: Any) -> AnalysisRun:
+    """The analyzer's main job (``wedgejax analyze``): sample, measure, judge, summarize.
+
+    Sample groups: ``slice`` (P_i over the flat picture of X at ``resolution`` per square side,
+    P_f = :data:`GENERIC_GOAL`, P_i perturbed) and ``node_slice`` (half the resolution, the node
+    point P_f = :data:`NODE_GOAL`); ``random`` (``pairs`` uniform pairs, both endpoints
+    perturbed); ``vertex``, ``cross``, ``steep`` and, with perturbations restricted to the
+    domain, ``U``, ``V``, ``W`` (``targeted`` pairs each, :func:`targeted_pairs`). Results are
+    checkpointed in ``out`` and a rerun resumes (:mod:`._checkpoint`); under
+    ``jax.distributed`` the segments are shared among the processes. Process 0 writes
+    ``summary.json``: :func:`summarize` of all samples, per-group summaries, the options,
+    timings, and the :func:`scaling` sweep.
+
+    Args:
+        out: the output folder (new, empty, or holding this run).
+        resolution: grid points per square side of the slices.
+        pairs: random pairs over X × X.
+        seed: the seed of every random draw.
+        n_circles: the number n of circles.
+        targeted: pairs per targeted group.
+        options: the analysis options (default: :class:`AnalysisOptions` with
+            ``adaptive=True``); ``n_circles`` overrides its own.
+        paths_fn: the planner (default :func:`default_paths_fn`).
+        node_slice: add the slice with a node-point P_f.
+        restart: discard a run with other options found in ``out``.
+        progress: show a bar (a terminal) or log lines (otherwise) per stage.
+        segment_chunks: chunks per checkpointed segment.
+        **changes: fields of :class:`AnalysisOptions` to change.
+
+    Returns:
+        :class:`AnalysisRun`.
+
+    Raises:
+        ValueError: bad sizes, options or output folder (the message says which).
+        OSError: the output folder cannot be written.
+    """
+    options = (options or AnalysisOptions(adaptive=True)).replace(n_circles=n_circles, **changes)
+    _check_sizes(resolution, pairs, targeted, seed, options.n_circles)
+    n, segment = options.n_circles, options.chunk_size * int(segment_chunks)
+    job = dict(resolution=int(resolution), pairs=int(pairs), seed=int(seed),
+               targeted=int(targeted), node_slice=bool(node_slice), segment_pairs=segment)
+    folder = RunFolder(out, _manifest(options, paths_fn, **job))
+    pid, _ = _distributed.process()
+    state = folder.prepare(restart) if pid == 0 else "resume"
+    _distributed.barrier("wedgejax-analysis-prepared")
+    if pid and folder.read_manifest() != folder.manifest:
+        raise ValueError(f"{folder.out}: the manifest of process 0 differs from this process's")
+    paths_fn = default_paths_fn(options.num_samples, n) if paths_fn is None else paths_fn
+    k_samples, k_dirs = jax.random.split(_key(int(seed)))
+    groups, slices = _groups(int(resolution), int(pairs), int(targeted), n, node_slice,
+                             k_samples, options.chunk_size)
+    stages = _progress.Stages(len(groups) + 1, progress and pid == 0 and state != "done")
+    t0 = time.perf_counter()
+    timings = {} if state == "done" else _measure_groups(folder, groups, options, k_dirs,
+                                                         paths_fn, segment, stages)
+    timings["measured"] = time.perf_counter() - t0
+    _distributed.barrier("wedgejax-analysis-measured")
+    if pid:
+        return AnalysisRun(None, {}, state)
+    tallies, kept = _gather(folder, groups, segment, slices)
+    runs = {name: (kept[name], res, text) for name, (text, res) in slices.items()}
+    if state == "done":
+        return AnalysisRun(folder.read_summary(), runs, state)
+    with stages.stage("scaling", len(SCALING_PAIRS) * len(SCALING_DELTAS)) as stage:
+        t1 = time.perf_counter()
+        sweep = scaling(directions=options.directions, key=jax.random.fold_in(k_dirs, len(groups)),
+                        paths_fn=paths_fn, n_circles=n, axis_circles=options.axis_circles,
+                        chunk_size=options.chunk_size)
+        stage.update(len(SCALING_PAIRS) * len(SCALING_DELTAS))
+    timings["scaling"] = time.perf_counter() - t1
+    probe = Config.of([0, 1 % n], [0.25, 0.75])
+    k = int(jax.eval_shape(paths_fn, probe, probe).angle.shape[-2])
+    summary = _summary(tallies, groups, options, job, k, sweep, timings, slices)
+    timings["total"] = time.perf_counter() - t0
+    summary["timings"] = {name: round(v, 3) for name, v in timings.items()}
+    folder.write_summary(summary)
+    return AnalysisRun(summary, runs, state)

@@ -1,0 +1,236 @@
+"""The chunk kernel: three jitted stages per chunk of pairs, and the verdict.
+
+Stage 1 (:func:`perturb`) builds the pairs to plan, stage 2 is the planner ``paths_fn``, stage 3
+(:func:`compare`) the jumps. The planner's sampled paths are materialized between stages:
+fused into its consumers on XLA:CPU they were several times slower to compute.
+
+Repeated pairs are not planned twice. An axis move onto a second circle lands exactly where its
+twin on the first circle does (:func:`~wedgejax.analysis.twins`) unless the robot leaves or
+crosses v, so each pair plans its base and every direction without a twin in fixed rows, and
+only the twin moves that land elsewhere (and count) go, packed, into a reserve (per device
+group, so packing needs no communication). With the default directions a generic pair plans 25
+paths instead of 41. A chunk that needs more reserve is planned again with room for every twin.
+Skipping an exact repeat leaves J unchanged bit for bit: J is a maximum over directions.
+
+Only the sizes δ listed in :attr:`Layout.planned` are planned; the jumps of the others are NaN.
+A pair's rows do not depend on which other pairs or sizes share its chunk, so J(δ) of a pair is
+the same bit for bit whatever the chunking, the device count or the sizes planned with it.
+"""
+
+from __future__ import annotations
+
+import functools
+from typing import NamedTuple
+
+import jax
+import jax.numpy as jnp
+import numpy as np
+
+from .._jit import jit
+from .._planner import domain
+from .._space import Config, Status, config_distance, status, vertex_distance
+from .._types import Array, Bool, Float, Int
+from ._directions import Directions, make_directions, twins
+from ._moves import endpoint_kind, move, restrict
+from ._options import AnalysisOptions
+
+__all__ = ["Layout", "Rows", "perturb", "compare", "judge", "chunk"]
+
+
+class Layout(NamedTuple):
+    """How a chunk is laid out (static): ``groups`` device groups of consecutive pairs,
+    ``reserve`` rows per group for the twin moves, the indices of the sizes δ ``planned``."""
+
+    groups: int
+    reserve: int
+    planned: tuple[int, ...]
+
+
+class Rows(NamedTuple):
+    """Stage 1's output: flat Configs ``starts``, ``goals`` ``(G·rows, 2)`` to plan; per group
+    ``target`` ``(G, rows)``, the entry ``pair·nd + j`` of J(δ_j) a row's path counts for (−1: a
+    base, padding, or a direction that does not count); ``base`` ``(G, rows)`` the row of that
+    pair's base path; ``needed`` ``(G,)`` the reserve rows the group needs (more than the
+    reserve: plan the chunk again with more); ``ok`` ``(C, nd, D)`` the directions that count,
+    ``kinds`` ``(C, 2)`` the kinds of the endpoints."""
+
+    starts: Config
+    goals: Config
+    target: Int[Array, "G rows"]
+    base: Int[Array, "G rows"]
+    needed: Int[Array, " G"]
+    ok: Bool[Array, "C nd D"]
+    kinds: Int[Array, "C 2"]
+
+
+def _moves(start: Config, goal: Config, index, key, deltas, explicit, opts: AnalysisOptions):
+    """Every moved copy ``(C, nd, D)`` of both endpoints, which count, and the endpoint kinds."""
+    dtype, c, n = start.angle.dtype, start.shape[0], opts.n_circles
+    if explicit is None:
+        keys = jax.vmap(jax.random.fold_in, (None, 0))(key, index)
+        dirs = jax.vmap(functools.partial(make_directions, num_random=opts.directions,
+                                          n_circles=n, perturb=opts.mask, dtype=dtype,
+                                          axis_circles=opts.axis_circles))(keys)
+    else:
+        dirs = jax.tree_util.tree_map(lambda x: jnp.broadcast_to(x, (c, *x.shape[-3:])),
+                                      explicit)
+    kinds = jnp.stack([endpoint_kind(start, n), endpoint_kind(goal, n)], -1)
+    at_v = jnp.stack([start.angle == 0, goal.angle == 0], 1)
+    step = restrict(dirs.step, kinds, at_v) if opts.restricted else dirs.step
+    step = step.astype(dtype) * jnp.asarray(opts.mask, dtype)[:, None]
+    q = float(jnp.finfo(dtype).eps)
+
+    def moved(cfg: Config, e: int):
+        base = Config(cfg.circle[:, None, None, :], cfg.angle[:, None, None, :])
+        return move(base, step[:, None, :, e, :], dirs.circle[:, None, :, e, :],
+                    deltas[None, :, None], kinds[:, None, None, e], opts.restricted, q)
+
+    (ps, leave_s, block_s), (pg, leave_g, block_g) = moved(start, 0), moved(goal, 1)
+    ok = (status(ps, n) == Status.OK) & (status(pg, n) == Status.OK) & ~block_s & ~block_g
+    if opts.restricted:
+        ok &= ~jnp.any(leave_s | leave_g, axis=-1)
+        ok &= domain(ps, pg, n, check=False) == domain(start, goal, n, check=False)[:, None, None]
+    return ps, pg, ok, kinds
+
+
+def _pack(fixed_s: Config, fixed_g: Config, twin_s: Config, twin_g: Config, fixed_target,
+          twin_target, *, width: int, reserve: int):
+    """One group: its fixed rows, then its planned twin rows packed into the reserve."""
+    per_group = fixed_target.shape[0]
+    flat_target = twin_target.reshape(-1)
+    kept = flat_target >= 0
+    place = jnp.where(kept, jnp.cumsum(kept) - 1, reserve)            # reserve: dropped
+    source = jnp.full((reserve,), -1, jnp.int32).at[place].set(
+        jnp.arange(flat_target.size, dtype=jnp.int32), mode="drop")
+    take = jnp.maximum(source, 0)                                     # padding: row 0
+
+    def rows(fixed: Config, twin: Config) -> Config:
+        return Config(*(jnp.concatenate([f.reshape(-1, 2), t.reshape(-1, 2)[take]])
+                        for f, t in ((fixed.circle, twin.circle), (fixed.angle, twin.angle))))
+
+    target = jnp.concatenate([fixed_target.reshape(-1),
+                              jnp.where(source >= 0, flat_target[take], -1)])
+    base = jnp.concatenate([jnp.repeat(jnp.arange(per_group, dtype=jnp.int32) * width, width),
+                            take // twin_target.shape[-1] * width])
+    return rows(fixed_s, twin_s), rows(fixed_g, twin_g), target, base, \
+        jnp.sum(kept).astype(jnp.int32)
+
+
+def perturb(start: Config, goal: Config, index, key, deltas, explicit: Directions | None,
+            opts: AnalysisOptions, layout: Layout) -> Rows:
+    """Stage 1: the pairs to plan — each base pair, then its moved copies at the planned δ.
+
+    The C pairs of the chunk form ``layout.groups`` consecutive groups (one per device). A
+    group's rows are its pairs' fixed rows (the base, then the directions without a twin at
+    each planned δ), then ``layout.reserve`` rows holding, in order, its twin moves that are
+    planned (padded with copies of its first twin move, which count for nothing).
+    """
+    c, nd = start.shape[0], deltas.shape[0]
+    ps, pg, ok, kinds = _moves(start, goal, index, key, deltas.astype(start.angle.dtype),
+                               explicit, opts)
+    tw = twins(opts, explicit)
+    fixed, twin_moves = np.flatnonzero(tw < 0), np.flatnonzero(tw >= 0)
+    twin = tw[twin_moves]
+    sel = np.asarray(layout.planned)
+    ps, pg, okp = (jax.tree_util.tree_map(lambda x: x[:, sel], y) for y in (ps, pg, ok))
+
+    def same(x):                                                      # (C, np, D, 2) → (…, T)
+        return jnp.all(x[:, :, twin_moves] == x[:, :, twin], -1)
+
+    planned = okp[:, :, twin_moves] & ~(okp[:, :, twin] & same(ps.circle) & same(ps.angle)
+                                        & same(pg.circle) & same(pg.angle))
+    width = 1 + len(sel) * len(fixed)                                 # fixed rows of a pair
+    per_group = c // layout.groups
+    pair = jnp.arange(c, dtype=jnp.int32) % per_group                 # index in its group
+    entry = pair[:, None, None] * nd + jnp.asarray(sel, jnp.int32)[:, None]   # (C, np, 1)
+    fixed_target = jnp.concatenate([jnp.full((c, 1), -1, jnp.int32),
+                                    jnp.where(okp[:, :, fixed], entry, -1).reshape(c, -1)], 1)
+    twin_target = jnp.where(planned, entry, -1).reshape(c, -1)        # (C, np·T)
+
+    def fixed_rows(base: Config, moved: Config) -> Config:           # (C, width, 2)
+        return Config(*(jnp.concatenate([b[:, None], m[:, :, fixed].reshape(c, -1, 2)], 1)
+                        for b, m in ((base.circle, moved.circle), (base.angle, moved.angle))))
+
+    def twin_rows(moved: Config) -> Config:                          # (C, np·T, 2)
+        return Config(moved.circle[:, :, twin_moves].reshape(c, -1, 2),
+                      moved.angle[:, :, twin_moves].reshape(c, -1, 2))
+
+    def group(x):
+        return x.reshape(layout.groups, per_group, *x.shape[1:])
+
+    s_rows, g_rows, target, base, needed = jax.vmap(functools.partial(
+        _pack, width=width, reserve=layout.reserve))(*jax.tree_util.tree_map(group, (
+            fixed_rows(start, ps), fixed_rows(goal, pg), twin_rows(ps), twin_rows(pg),
+            fixed_target, twin_target)))
+    flat = jax.tree_util.tree_map(lambda x: x.reshape(-1, 2), (s_rows, g_rows))
+    return Rows(*flat, target, base, needed, ok, kinds)
+
+
+def compare(start: Config, goal: Config, paths: Config, rows: Rows, deltas,
+            opts: AnalysisOptions) -> dict[str, Array]:
+    """Stage 3: J at each δ (NaN where not planned), validity, the predicted set, the domain,
+    the endpoint kinds and the directions counted, for a chunk ``(C,)``."""
+    n, c, nd = opts.n_circles, start.shape[0], rows.ok.shape[1]
+    groups, width = rows.target.shape
+    k = paths.angle.shape[-2]
+    paths = Config(paths.circle.reshape(groups, width, k, 2),
+                   paths.angle.reshape(groups, width, k, 2))
+    size = c // groups * nd
+
+    def group_jumps(paths: Config, target, base):
+        base_path = Config(paths.circle[base], paths.angle[base])
+        dist = jnp.max(config_distance(base_path, paths), axis=-1)      # (rows,)
+        return jnp.full((size,), -jnp.inf, dist.dtype).at[
+            jnp.where(target >= 0, target, size)].max(dist, mode="drop")
+
+    jumps = jax.vmap(group_jumps)(paths, rows.target, rows.base).reshape(c, nd)
+    jumps = jnp.where(jnp.isneginf(jumps), jnp.nan, jumps)              # NaN propagates
+    valid = (status(start, n) == Status.OK) & (status(goal, n) == Status.OK)
+    # Predicted: a perturbed endpoint with exactly one robot within δ_2 of v (the detector's
+    # resolution: an axis move carries a robot that close across v).
+    d2 = deltas.astype(start.angle.dtype)[-1]
+    near_v = jnp.stack([vertex_distance(start.angle), vertex_distance(goal.angle)], 1) <= d2
+    predicted = jnp.any((jnp.sum(near_v, -1) == 1) & jnp.asarray(opts.mask), -1)
+    return dict(jump=jumps, predicted=predicted & valid,
+                domain=domain(start, goal, n, check=False), kind=rows.kinds, valid=valid,
+                directions=jnp.sum(rows.ok, -1).astype(jnp.int32))
+
+
+@functools.partial(jax.jit, static_argnames="kappa")
+def judge(jumps: Float[Array, "C nd"], valid: Bool[Array, " C"], deltas, kappa: float
+          ) -> Bool[Array, " C"]:
+    """The verdict: discontinuous where J(δ_2) ≥ κ·δ_2 and J(δ_2) ≥ √(δ_2/δ_1)·J(δ_1).
+
+    Args:
+        jumps: J at each δ ``(C, nd)``, nd ≥ 2.
+        valid: the valid pairs ``(C,)``.
+        deltas: the sizes δ ``(nd,)``.
+        kappa: the threshold κ.
+
+    Returns:
+        bool ``(C,)``: False where J(δ_2) < κ·δ_2, whatever J(δ_1) is (NaN included).
+    """
+    deltas = deltas.astype(jumps.dtype)
+    j1, j2 = jumps[:, -2], jumps[:, -1]
+    d1, d2 = deltas[-2], deltas[-1]
+    return (j2 >= kappa * d2) & (j2 >= jnp.sqrt(d2 / d1) * j1) & valid
+
+
+# The perturbation stage ran slower with the XLA:CPU options of ``_jit`` (plain jit).
+_perturb_jit = jax.jit(perturb, static_argnames=("opts", "layout"))
+_compare_jit = jit(compare, static_argnames=("opts",))
+
+
+@functools.cache
+def _jitted(paths_fn):
+    return jit(paths_fn)
+
+
+def chunk(start: Config, goal: Config, index, key, deltas, explicit, opts: AnalysisOptions,
+          layout: Layout, paths_fn) -> tuple[dict[str, Array], Array]:
+    """The three stages on a chunk ``(C,)``: per-pair measurements (:func:`compare`), and the
+    reserve rows each group needed (above ``layout.reserve``: plan the chunk again with more).
+    """
+    rows = _perturb_jit(start, goal, index, key, deltas, explicit, opts=opts, layout=layout)
+    paths = _jitted(paths_fn)(rows.starts, rows.goals)
+    return _compare_jit(start, goal, paths, rows, deltas, opts=opts), rows.needed

@@ -1,0 +1,144 @@
+"""The measurements of the library: J(δ) of pairs (:func:`jump`) and their verdicts
+(:func:`analyze_pairs`)."""
+
+from __future__ import annotations
+
+import functools
+from collections.abc import Callable, Sequence
+from typing import Any
+
+import jax
+import jax.numpy as jnp
+import numpy as np
+
+from .._planner import plan_paths
+from .._space import Config
+from .._types import Array, Float
+from ._directions import Directions
+from ._options import DELTAS, NUM_SAMPLES, AnalysisOptions
+from ._result import AnalysisResult
+from ._runner import run_chunks
+
+__all__ = ["jump", "analyze_pairs", "default_paths_fn", "PathsFn"]
+
+PathsFn = Callable[[Config, Config], Config]
+"""A planner ``(start, goal) → Config (N, K, 2)`` over a 1-D batch of pairs."""
+
+
+@functools.cache
+def default_paths_fn(num_samples: int = NUM_SAMPLES, n_circles: int = 3) -> PathsFn:
+    """The library's planner as a ``paths_fn``: :func:`~wedgejax.plan_paths` without checks.
+
+    Cached, so repeated analyses reuse one compiled kernel.
+
+    Args:
+        num_samples: samples K per path.
+        n_circles: the number n of circles.
+
+    Returns:
+        ``paths_fn(start, goal) → Config (N, K, 2)``.
+    """
+    return functools.partial(plan_paths, num_samples=num_samples, n_circles=n_circles,
+                             route=None, check=False)
+
+
+def _flat(start: Config, goal: Config) -> tuple[Config, Config, tuple[int, ...]]:
+    """Both endpoints broadcast and flattened to host Configs ``(N, 2)``; the batch shape."""
+    if not isinstance(start, Config) or not isinstance(goal, Config):
+        raise TypeError("start and goal must be wedgejax.Config")
+    batch = jnp.broadcast_shapes(start.shape, goal.shape)
+
+    def flat(c: Config) -> Config:
+        angle = jnp.asarray(c.angle)
+        angle = angle if jnp.issubdtype(angle.dtype, jnp.floating) else angle.astype(float)
+        return Config(np.asarray(jnp.broadcast_to(jnp.asarray(c.circle, jnp.int32),
+                                                  (*batch, 2)).reshape(-1, 2)),
+                      np.asarray(jnp.broadcast_to(angle, (*batch, 2)).reshape(-1, 2)))
+
+    return flat(start), flat(goal), tuple(batch)
+
+
+def _measure(start: Config, goal: Config, options: AnalysisOptions, key, paths_fn,
+             explicit: Directions | None = None, index_offset: int = 0,
+             update=None) -> AnalysisResult:
+    s, g, _ = _flat(start, goal)
+    paths_fn = default_paths_fn(options.num_samples, options.n_circles) \
+        if paths_fn is None else paths_fn
+    key = jax.random.PRNGKey(key) if isinstance(key, int | np.integer) else key
+
+    def pairs(lo: int, hi: int) -> tuple[Config, Config]:
+        return s[lo:hi], g[lo:hi]
+
+    parts = [r for _, r in run_chunks(pairs, s.shape[0], options, key, paths_fn,
+                                      explicit=explicit, index_offset=index_offset,
+                                      update=update)]
+    return AnalysisResult.concatenate(parts)[:s.shape[0]]
+
+
+def analyze_pairs(start: Config, goal: Config, options: AnalysisOptions | None = None, *,
+                  key: Any = 0, paths_fn: PathsFn | None = None, index_offset: int = 0,
+                  **changes: Any) -> AnalysisResult:
+    """Measure J at each δ and judge every pair; see :func:`jump` and :func:`judge`.
+
+    Sample k draws its directions from ``fold_in(key, index_offset + k)``: splitting a batch
+    into runs with matching offsets gives the same result.
+
+    Args:
+        start, goal: the pairs (batch shapes broadcast; flattened in the result).
+        options: the analysis options (default :class:`AnalysisOptions`), with at least two
+            sizes δ.
+        key: PRNG key or int seed.
+        paths_fn: the planner (default :func:`default_paths_fn`).
+        index_offset: the index of the first pair.
+        **changes: fields of :class:`AnalysisOptions` to change, e.g. ``perturb="start"``.
+
+    Returns:
+        :class:`AnalysisResult` ``(N,)``.
+
+    Raises:
+        TypeError: ``start`` or ``goal`` not a Config.
+        ValueError: bad options, or fewer than two sizes δ.
+    """
+    options = (options or AnalysisOptions()).replace(**changes)
+    if len(options.deltas) < 2:
+        raise ValueError("the verdict compares two sizes: pass at least two deltas")
+    return _measure(start, goal, options, key, paths_fn, index_offset=index_offset)
+
+
+def jump(start: Config, goal: Config, delta: float | Sequence[float] = DELTAS,
+         directions: int | Directions = 4, key: Any = 0, paths_fn: PathsFn | None = None,
+         n_circles: int = 3, **changes: Any) -> Float[Array, "*batch"]:
+    """J(δ) = max over directions d and samples t_k of d_X(s(P)(t_k), s(P + δ·d)(t_k)).
+
+    The planner s maps a pair P = (P_i, P_f) to a path sampled at t_k = k/(K − 1); P + δ·d is
+    the pair moved by δ along direction d in the sup metric of X × X. Directions whose moved
+    pair is invalid, or whose motion could collide, are skipped; NaN where none is left.
+
+    Args:
+        start, goal: the pairs (batch shapes broadcast).
+        delta: one size δ (result ``(*batch,)``) or a decreasing sequence
+            (``(*batch, len)``).
+        directions: random directions on top of the axis moves of :func:`make_directions`,
+            or explicit :class:`Directions` ``(D, 2, 2)`` for all pairs.
+        key: PRNG key or int seed; sample k uses ``fold_in(key, k)``.
+        paths_fn: the planner (default :func:`default_paths_fn`).
+        n_circles: the number n of circles.
+        **changes: other fields of :class:`AnalysisOptions` (``perturb``, ``restricted``,
+            ``axis_circles``, ``num_samples``, ``chunk_size``).
+
+    Returns:
+        float ``(*batch)`` or ``(*batch, len(delta))``.
+
+    Raises:
+        TypeError: ``start`` or ``goal`` not a Config.
+        ValueError: bad options.
+    """
+    scalar = np.ndim(delta) == 0
+    explicit = directions if isinstance(directions, Directions) else None
+    options = AnalysisOptions(deltas=tuple(np.atleast_1d(delta)), n_circles=n_circles,
+                              directions=0 if explicit is not None else directions,
+                              **changes).replace(adaptive=False)
+    _, _, batch = _flat(start, goal)
+    r = _measure(start, goal, options, key, paths_fn, explicit=explicit)
+    jumps = jnp.asarray(r.jump).reshape(*batch, len(options.deltas))
+    return jumps[..., 0] if scalar else jumps

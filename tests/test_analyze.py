@@ -18,32 +18,32 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from wedgejax._analyze import (
+from wedgejax._cli import main
+from wedgejax._planner import domain, is_node_point, plan_paths
+from wedgejax._space import Config, collides, config_distance, status, vertex_distance
+from wedgejax.analysis import (
     AXIS_CIRCLES,
     CROSS_CENTER,
     DELTAS,
     GENERIC,
+    GENERIC_GOAL,
     JPOINT,
+    STEEP_RANGE,
+    AnalysisOptions,
     AnalysisResult,
     Directions,
-    _move,
-    _perturb_jit,
-    _twins,
     analyze_pairs,
     jump,
     make_directions,
-    run_analysis,
-    summarize,
-)
-from wedgejax._planner import domain, is_node_point, plan_paths
-from wedgejax._sampling import (
-    GENERIC_GOAL,
-    STEEP_RANGE,
     random_pairs,
+    run_analysis,
     slice_grid,
+    summarize,
     targeted_pairs,
+    twins,
 )
-from wedgejax._space import Config, collides, config_distance, status, vertex_distance
+from wedgejax.analysis._kernel import Layout, _perturb_jit
+from wedgejax.analysis._moves import move
 
 CHUNK = 64
 NUM = 96            # pairs per sampler call: one shape, so each sampler compiles once
@@ -56,7 +56,7 @@ def stack(texts: list[str]) -> Config:
 
 
 def analyze(start, goal, **kw) -> AnalysisResult:
-    return analyze_pairs(start, goal, chunk_size=CHUNK, progress=False, **kw)
+    return analyze_pairs(start, goal, chunk_size=CHUNK, **kw)
 
 
 KNOWN = {
@@ -183,7 +183,7 @@ def test_targeted_kinds() -> None:
 
 # -- perturbations -------------------------------------------------------------------------------
 
-_move_jit = jax.jit(_move, static_argnames=("restricted", "q"))
+_move_jit = jax.jit(move, static_argnames=("restricted", "q"))
 
 
 @given(circles=st.tuples(st.integers(0, 2), st.integers(0, 2)),
@@ -294,14 +294,14 @@ def test_chunks_and_offsets_equal_one_run() -> None:
 
 def test_twin_moves_differ_only_in_circle() -> None:
     dirs = make_directions(jax.random.PRNGKey(3), num_random=4)
-    twins = _twins(4, (True, True), AXIS_CIRCLES)
+    twin = twins(AnalysisOptions())
     step, circle = np.asarray(dirs.step), np.asarray(dirs.circle)
-    assert twins.shape == (step.shape[0],)
-    paired = np.flatnonzero(twins >= 0)
+    assert twin.shape == (step.shape[0],)
+    paired = np.flatnonzero(twin >= 0)
     assert len(paired) == 8 * (AXIS_CIRCLES - 1)      # 2 endpoints × 2 robots × 2 signs
-    assert np.all(twins[paired] < paired) and np.all(twins[twins[paired]] == -1)
+    assert np.all(twin[paired] < paired) and np.all(twin[twin[paired]] == -1)
     for d in paired:
-        t = twins[d]
+        t = twin[d]
         np.testing.assert_array_equal(step[d], step[t])
         moved = step[d] != 0
         assert moved.sum() == 1 and np.all(circle[d][moved] != circle[t][moved])
@@ -313,12 +313,11 @@ def test_generic_pairs_plan_each_distinct_pair_once() -> None:
     s, g = (Config(c.circle, 0.01 + 0.98 * c.angle) for c in (s, g))      # all robots off v
     starts, _, target, base, needed, ok, _ = _perturb_jit(
         s, g, jnp.arange(CHUNK, dtype=jnp.uint32), jax.random.PRNGKey(0), jnp.asarray(DELTAS),
-        None, num_random=4, perturb=(True, True), restricted=False, n_circles=3,
-        axis_circles=AXIS_CIRCLES, groups=1, reserve=CHUNK)
+        None, opts=AnalysisOptions(), layout=Layout(groups=1, reserve=CHUNK, planned=(0, 1)))
     assert int(needed[0]) == 0                       # no twin move lands elsewhere
     assert starts.shape == (CHUNK * 25 + CHUNK,)     # fixed rows, then the reserve
     target, base = np.asarray(target)[0], np.asarray(base)[0]
-    without_twin = _twins(4, (True, True), AXIS_CIRCLES) < 0
+    without_twin = twins(AnalysisOptions()) < 0
     assert np.sum(target >= 0) == np.sum(np.asarray(ok)[:, :, without_twin])
     assert np.all(target[CHUNK * 25:] == -1)         # the unused reserve counts for nothing
     np.testing.assert_array_equal(base[:CHUNK * 25], np.arange(CHUNK * 25) // 25 * 25)
@@ -350,11 +349,11 @@ def test_skipping_repeated_pairs_leaves_jumps_unchanged(restricted: bool) -> Non
 _SHARDED = textwrap.dedent("""
     import sys, numpy as np, jax
     jax.config.update("jax_enable_x64", {x64})
-    from wedgejax._analyze import _mesh, analyze_pairs
-    from wedgejax._sampling import random_pairs
+    from wedgejax.analysis import analyze_pairs, random_pairs
+    from wedgejax.analysis._runner import _mesh
     assert len(jax.devices()) == 2 and _mesh(tuple(jax.devices())).size == 2, jax.devices()
     s, g = random_pairs({num}, 2)
-    r = analyze_pairs(s, g, key=4, chunk_size={chunk}, progress=False)
+    r = analyze_pairs(s, g, key=4, chunk_size={chunk})
     np.savez(sys.argv[1], jump=r.jump, discontinuous=r.discontinuous, domain=r.domain)
 """)
 
@@ -381,9 +380,11 @@ def test_two_devices_equal_one(tmp_path) -> None:
 @pytest.fixture(scope="module")
 def small_run(tmp_path_factory):
     out = tmp_path_factory.mktemp("analyze")
-    summary = run_analysis(out, resolution=8, pairs=NUM, seed=1, targeted=NUM,
-                           chunk_size=CHUNK, progress=False)
-    return out, summary
+    argv = ["analyze", "--out", str(out), "--resolution", "8", "--pairs", str(NUM), "--seed", "1",
+            "--targeted", str(NUM), "--chunk-size", str(CHUNK)]
+    assert main(argv) == 0
+    with open(out / "summary.json") as fh:
+        return out, json.load(fh)
 
 
 def test_run_analysis_summary(small_run) -> None:
@@ -427,7 +428,7 @@ def test_run_analysis_maps(small_run) -> None:
 def test_run_analysis_is_deterministic(small_run, tmp_path) -> None:
     _, summary = small_run
     again = run_analysis(tmp_path, resolution=8, pairs=NUM, seed=1, targeted=NUM,
-                         chunk_size=CHUNK, progress=False, maps=False)
+                         chunk_size=CHUNK, progress=False).summary
     volatile = ("timings", "pairs_per_second", "random_pairs_per_second",
                 "random_directions_per_second", "maps")
     strip = {k: v for k, v in summary.items() if k not in volatile}

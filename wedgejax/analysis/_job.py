@@ -181,10 +181,9 @@ def _measure_groups(folder: RunFolder, groups: list[_Group], options: AnalysisOp
                 chunks = range(j * segment // options.chunk_size,
                                math.ceil(min(max(group.num, 1), (j + 1) * segment)
                                          / options.chunk_size))
-                parts = [r for _, r in run_chunks(group.pairs, group.num, opts,
-                                                  jax.random.fold_in(k_dirs, g), paths_fn,
-                                                  todo=chunks, update=stage.update)]
-                folder.write(group.name, j, AnalysisResult.concatenate(parts))
+                folder.write(group.name, j, run_chunks(
+                    group.pairs, group.num, opts, jax.random.fold_in(k_dirs, g), paths_fn,
+                    todo=chunks, update=stage.update))
         if mine:
             timings[group.name] = time.perf_counter() - t0
     return timings

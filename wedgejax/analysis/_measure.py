@@ -69,10 +69,8 @@ def _measure(start: Config, goal: Config, options: AnalysisOptions, key, paths_f
     def pairs(lo: int, hi: int) -> tuple[Config, Config]:
         return s[lo:hi], g[lo:hi]
 
-    parts = [r for _, r in run_chunks(pairs, s.shape[0], options, key, paths_fn,
-                                      explicit=explicit, index_offset=index_offset,
-                                      update=update)]
-    return AnalysisResult.concatenate(parts)[:s.shape[0]]
+    return run_chunks(pairs, s.shape[0], options, key, paths_fn, explicit=explicit,
+                      index_offset=index_offset, update=update)[:s.shape[0]]
 
 
 def analyze_pairs(start: Config, goal: Config, options: AnalysisOptions | None = None, *,

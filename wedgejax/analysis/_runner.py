@@ -12,16 +12,16 @@ J(δ_2) ≥ κ·δ_2 / 2 (or NaN). Every other pair has J(δ_2) < κ·δ_2 / 2 <
 factor 2 against rounding in the comparison — so the first term is false and the pair is
 continuous whatever J(δ_1) is: its verdict is the one of a full measurement. The skipped jumps
 are NaN in ``jump`` and False in ``measured``; J(δ_2), the validity, the predicted set, the
-domains and the counts of directions are measured for every pair. A pair measured at δ_1 is
-planned in a compacted sub-chunk, with its own index: its J(δ_1) is the full measurement's, bit
-for bit (the rows of a pair do not depend on its neighbours).
+domains and the counts of directions are measured for every pair. The pairs measured at δ_1
+are planned again, compacted into chunks of their own, each with its own index: its J(δ_1) is
+the full measurement's, bit for bit (the rows of a pair do not depend on its neighbours).
 """
 
 from __future__ import annotations
 
 import functools
 import math
-from collections.abc import Callable, Iterable, Iterator
+from collections.abc import Callable, Iterable
 
 import jax
 import jax.numpy as jnp
@@ -53,9 +53,10 @@ def num_chunks(num: int, chunk_size: int) -> int:
 class _Kernel:
     """The kernel on this process's devices, with the twin reserve it adapts chunk to chunk.
 
-    The reserve is one row a pair; a chunk that needs more is planned again with room for all
-    its twin moves, and the next chunks are dispatched with the reserve the last one needed
-    (two compiled shapes at most per set of planned sizes).
+    The reserve is one row for eight pairs, then one a pair, then room for every twin move: a
+    chunk that needs more than its reserve is planned again with the next that fits, and the
+    next chunks are dispatched with the reserve the last one needed (three compiled shapes at
+    most per set of planned sizes).
     """
 
     def __init__(self, options: AnalysisOptions, key, explicit: Directions | None, paths_fn):
@@ -76,8 +77,9 @@ class _Kernel:
 
     def _fitting(self, width: int, needed: int, planned: tuple[int, ...]) -> int:
         per_group = width // self.groups
-        small = per_group * min(1, self.twins)
-        return small if needed <= small else per_group * len(planned) * self.twins
+        tiny, small = -(-per_group * min(1, self.twins) // 8), per_group * min(1, self.twins)
+        return tiny if needed <= tiny else small if needed <= small \
+            else per_group * len(planned) * self.twins
 
     def dispatch(self, start: Config, goal: Config, index: np.ndarray, width: int,
                  planned: tuple[int, ...]):
@@ -105,40 +107,42 @@ class _Kernel:
         if needed > reserve:
             out, _ = self._run(args, self._fitting(width, needed, planned), planned)
         self.reserve[planned] = self._fitting(width, needed, planned)
-        return {k: np.asarray(v)[:n] for k, v in out.items()}
+        return {k: np.array(v[:n]) for k, v in out.items()}
 
 
 def _larger_sizes(kernel: _Kernel, start: Config, goal: Config, index: np.ndarray,
-                  out: dict[str, np.ndarray]) -> None:
+                  out: dict[str, np.ndarray], width: int) -> None:
     """Adaptive mode: plan the sizes above δ_2 for the pairs that need them (module docstring),
-    in compacted sub-chunks of an eighth of a chunk; fill ``out`` in place."""
+    compacted into chunks of ``width``; fill ``out`` in place."""
     options = kernel.options
-    nd = len(options.deltas)
     j2 = out["jump"][:, -1]
     need = out["valid"] & ~(j2 < 0.5 * options.kappa * options.deltas[-1])
     out["measured"] = np.zeros(out["jump"].shape, bool)
     out["measured"][:, -1] = True
     out["measured"][need, :-1] = True
     picked = np.flatnonzero(need)
-    width = kernel.padded(max(1, options.chunk_size // 8))
-    planned = tuple(range(nd - 1))
-    for lo in range(0, picked.size, width):
-        part = picked[lo:lo + width]
-        sub = kernel.collect(kernel.dispatch(start[part], goal[part], index[part], width,
-                                             planned))
-        out["jump"][part, :-1] = sub["jump"][:, :-1]
+    planned = tuple(range(len(options.deltas) - 1))
+    pending = None
+    for lo in [*range(0, picked.size, width), None]:
+        part = None if lo is None else picked[lo:lo + width]
+        handle = None if part is None else kernel.dispatch(start[part], goal[part],
+                                                           index[part], width, planned)
+        if pending is not None:
+            out["jump"][pending[0], :-1] = kernel.collect(pending[1])["jump"][:, :-1]
+        pending = None if part is None else (part, handle)
 
 
-def _finish(kernel: _Kernel, start: Config, goal: Config, index: np.ndarray, handle
+def _join(configs: list[Config]) -> Config:
+    return Config(np.concatenate([c.circle for c in configs]),
+                  np.concatenate([c.angle for c in configs]))
+
+
+def _result(kernel: _Kernel, start: Config, goal: Config, out: dict[str, np.ndarray]
             ) -> AnalysisResult:
     options = kernel.options
-    out = kernel.collect(handle)
-    nd = len(options.deltas)
-    if options.adaptive and nd >= 2:
-        _larger_sizes(kernel, start, goal, index, out)
-    else:
+    if "measured" not in out:
         out["measured"] = np.ones(out["jump"].shape, bool)
-    if nd >= 2:
+    if len(options.deltas) >= 2:
         out["discontinuous"] = np.asarray(judge(out["jump"], out["valid"],
                                                 jnp.asarray(options.deltas), options.kappa))
     else:
@@ -153,8 +157,8 @@ def _finish(kernel: _Kernel, start: Config, goal: Config, index: np.ndarray, han
 def run_chunks(pairs: PairsFn, num: int, options: AnalysisOptions, key, paths_fn, *,
                explicit: Directions | None = None, index_offset: int = 0,
                todo: Iterable[int] | None = None, update: Callable[[int], None] | None = None
-               ) -> Iterator[tuple[int, AnalysisResult]]:
-    """Measure chunks of pairs; yields ``(chunk index, its AnalysisResult)`` in order.
+               ) -> AnalysisResult:
+    """Measure chunks of pairs (each dispatched before the previous one is collected).
 
     Args:
         pairs: ``pairs(lo, hi)`` gives the pairs ``lo … hi − 1`` (host Configs).
@@ -165,28 +169,32 @@ def run_chunks(pairs: PairsFn, num: int, options: AnalysisOptions, key, paths_fn
         explicit: explicit directions ``(D, 2, 2)`` for every pair, if any.
         index_offset: the index of pair 0.
         todo: the chunks to run (default all), in increasing order.
-        update: called with the number of pairs of each finished chunk.
+        update: called with the number of pairs of each chunk measured at δ_2.
 
     Returns:
-        An iterator of ``(i, result)``; the next chunk is dispatched before one is returned.
+        The :class:`AnalysisResult` of the pairs of the chunks ``todo``, in order.
     """
     kernel = _Kernel(options, key, explicit, paths_fn)
     size, nd = options.chunk_size, len(options.deltas)
-    first = (nd - 1,) if options.adaptive and nd >= 2 else tuple(range(nd))
+    adaptive = options.adaptive and nd >= 2
+    first = (nd - 1,) if adaptive else tuple(range(nd))
     width = kernel.padded(size)
     todo = range(num_chunks(num, size)) if todo is None else todo
-    pending = None
-    for i in todo:
-        lo, hi = i * size, min(num, (i + 1) * size)
-        start, goal = pairs(lo, hi)
-        index = np.arange(lo, hi, dtype=np.int64) + index_offset
-        handle = kernel.dispatch(start, goal, index, width, first)
+    parts, pending = [], None
+    for i in [*todo, None]:
+        if i is not None:
+            lo, hi = i * size, min(num, (i + 1) * size)
+            start, goal = pairs(lo, hi)
+            index = np.arange(lo, hi, dtype=np.int64) + index_offset
+            handle = kernel.dispatch(start, goal, index, width, first)
         if pending is not None:
-            yield pending[0], _finish(kernel, *pending[1:])
+            parts.append((*pending[:3], kernel.collect(pending[3])))
             if update is not None:
-                update(pending[1].shape[0])
-        pending = (i, start, goal, index, handle)
-    if pending is not None:
-        yield pending[0], _finish(kernel, *pending[1:])
-        if update is not None:
-            update(pending[1].shape[0])
+                update(pending[0].shape[0])
+        pending = None if i is None else (start, goal, index, handle)
+    start, goal = (_join([p[k] for p in parts]) for k in (0, 1))
+    index = np.concatenate([p[2] for p in parts])
+    out = {k: np.concatenate([p[3][k] for p in parts]) for k in parts[0][3]}
+    if adaptive:
+        _larger_sizes(kernel, start, goal, index, out, width)
+    return _result(kernel, start, goal, out)

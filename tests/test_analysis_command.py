@@ -1,0 +1,60 @@
+"""``wedgejax analyze``: every malformed input is one line and exit status 2, no traceback."""
+
+from __future__ import annotations
+
+import pytest
+
+from wedgejax._cli import main
+
+
+def run(capsys, argv: list[str]) -> tuple[int, str]:
+    try:
+        code = main(["analyze", *argv])
+    except SystemExit as exit_:
+        code = exit_.code
+    err = capsys.readouterr().err
+    return code, err
+
+
+@pytest.mark.parametrize("argv, message", [
+    (["--circles", "0"], "--circles: must be >= 2, got 0"),
+    (["--circles", "x"], "--circles: not an integer"),
+    (["--seed", "2**70"], "--seed: not an integer: '2**70'"),
+    (["--seed", str(2**70)], "--seed: must be"),
+    (["--resolution", "0"], "--resolution: must be >= 1"),
+    (["--pairs", "-1"], "--pairs: must be >= 0"),
+    (["--resolution", "100000"], "resolution 100000 needs about"),
+    (["--num-processes", "2"], "pass all of --coordinator"),
+    (["--coordinator", "nowhere", "--num-processes", "2", "--process-id", "0"],
+     "HOST:PORT"),
+    (["--coordinator", "127.0.0.1:1", "--num-processes", "2", "--process-id", "2"],
+     "--process-id must be in 0 … 1"),
+])
+def test_malformed_input_is_one_line(capsys, tmp_path, argv, message) -> None:
+    code, err = run(capsys, ["--out", str(tmp_path / "a"), *argv])
+    assert code == 2
+    assert "Traceback" not in err and message in err, err
+    assert len([line for line in err.splitlines() if "error:" in line]) == 1
+
+
+def test_bad_output_folders(capsys, tmp_path) -> None:
+    (tmp_path / "file").write_text("x")
+    (tmp_path / "used").mkdir()
+    (tmp_path / "used" / "notes.txt").write_text("x")
+    for out, message in ((str(tmp_path / "file"), "is an existing file"), ("", "is empty"),
+                         ("/proc/x", "error:"), (str(tmp_path / "used"), "holds other files")):
+        code, err = run(capsys, ["--out", out, "--resolution", "2", "--pairs", "0"])
+        assert code == 2 and "Traceback" not in err and message in err, (out, err)
+        assert len(err.strip().splitlines()) == 1, err
+    assert sorted(p.name for p in (tmp_path / "used").iterdir()) == ["notes.txt"]
+
+
+def test_help_shows_every_default(capsys) -> None:
+    with pytest.raises(SystemExit):
+        main(["analyze", "--help"])
+    out = " ".join(capsys.readouterr().out.split())
+    for text in ("--seed SEED seed of every random draw (pairs and directions) (default: 0)",
+                 "--circles CIRCLES number of circles n (default: 3)",
+                 "(default: 256)", "(default: 1000000)", "(default: 8192)", "--restart",
+                 "--coordinator", "--num-processes", "--process-id"):
+        assert text in out, text

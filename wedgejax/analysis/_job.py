@@ -237,8 +237,14 @@ def _summary(tallies: Mapping[str, Tally], groups: list[_Group], options: Analys
     return summary
 
 
-def _key(seed: int):
-    return jax.random.PRNGKey(seed)
+def _open(folder: RunFolder, restart: bool) -> str:
+    """Process 0 checks and prepares the folder, the others check its manifest; the state."""
+    pid, _ = _distributed.process()
+    state = folder.prepare(restart) if pid == 0 else "resume"
+    _distributed.barrier("wedgejax-analysis-prepared")
+    if pid and folder.read_manifest() != folder.manifest:
+        raise ValueError(f"{folder.out}: the manifest of process 0 differs from this process's")
+    return state
 
 
 def run_analysis(out: str | os.PathLike, resolution: int = 256, pairs: int = 10**6,
@@ -248,15 +254,13 @@ def run_analysis(out: str | os.PathLike, resolution: int = 256, pairs: int = 10*
                  segment_chunks: int = SEGMENT_CHUNKS, **changes: Any) -> AnalysisRun:
     """The analyzer's main job (``wedgejax analyze``): sample, measure, judge, summarize.
 
-    Sample groups: ``slice`` (P_i over the flat picture of X at ``resolution`` per square side,
-    P_f = :data:`GENERIC_GOAL`, P_i perturbed) and ``node_slice`` (half the resolution, the node
-    point P_f = :data:`NODE_GOAL`); ``random`` (``pairs`` uniform pairs, both endpoints
-    perturbed); ``vertex``, ``cross``, ``steep`` and, with perturbations restricted to the
-    domain, ``U``, ``V``, ``W`` (``targeted`` pairs each, :func:`targeted_pairs`). Results are
-    checkpointed in ``out`` and a rerun resumes (:mod:`._checkpoint`); under
-    ``jax.distributed`` the segments are shared among the processes. Process 0 writes
-    ``summary.json``: :func:`summarize` of all samples, per-group summaries, the options,
-    timings, and the :func:`scaling` sweep.
+    Groups: ``slice`` (P_i over the flat picture of X, P_f = :data:`GENERIC_GOAL`, P_i
+    perturbed), ``node_slice`` (half the resolution, P_f = :data:`NODE_GOAL`), ``random``
+    (uniform pairs), ``vertex``, ``cross``, ``steep`` and, restricted to the domain, ``U``,
+    ``V``, ``W`` (:func:`targeted_pairs`). Results are checkpointed in ``out`` and a rerun
+    resumes; under ``jax.distributed`` the processes share the segments. Process 0 writes
+    ``summary.json``: :func:`summarize` of all samples, per group, the options, timings and
+    the :func:`scaling` sweep.
 
     Args:
         out: the output folder (new, empty, or holding this run).
@@ -270,7 +274,7 @@ def run_analysis(out: str | os.PathLike, resolution: int = 256, pairs: int = 10*
         paths_fn: the planner (default :func:`default_paths_fn`).
         node_slice: add the slice with a node-point P_f.
         restart: discard a run with other options found in ``out``.
-        progress: show a bar (a terminal) or log lines (otherwise) per stage.
+        progress: a bar (terminal) or log lines per stage.
         segment_chunks: chunks per checkpointed segment.
         **changes: fields of :class:`AnalysisOptions` to change.
 
@@ -287,13 +291,9 @@ def run_analysis(out: str | os.PathLike, resolution: int = 256, pairs: int = 10*
     job = dict(resolution=int(resolution), pairs=int(pairs), seed=int(seed),
                targeted=int(targeted), node_slice=bool(node_slice), segment_pairs=segment)
     folder = RunFolder(out, _manifest(options, paths_fn, **job))
-    pid, _ = _distributed.process()
-    state = folder.prepare(restart) if pid == 0 else "resume"
-    _distributed.barrier("wedgejax-analysis-prepared")
-    if pid and folder.read_manifest() != folder.manifest:
-        raise ValueError(f"{folder.out}: the manifest of process 0 differs from this process's")
+    state, pid = _open(folder, restart), jax.process_index()
     paths_fn = default_paths_fn(options.num_samples, n) if paths_fn is None else paths_fn
-    k_samples, k_dirs = jax.random.split(_key(int(seed)))
+    k_samples, k_dirs = jax.random.split(jax.random.PRNGKey(int(seed)))
     groups, slices = _groups(int(resolution), int(pairs), int(targeted), n, node_slice,
                              k_samples, options.chunk_size)
     stages = _progress.Stages(len(groups) + 1, progress and pid == 0 and state != "done")
@@ -304,12 +304,21 @@ def run_analysis(out: str | os.PathLike, resolution: int = 256, pairs: int = 10*
     _distributed.barrier("wedgejax-analysis-measured")
     if pid:
         return AnalysisRun(None, {}, state)
-    tallies, kept = _gather(folder, groups, segment, slices)
+    return _conclude(folder, groups, slices, options, job, k_dirs, paths_fn, state, timings,
+                     stages, t0)
+
+
+def _conclude(folder: RunFolder, groups: list[_Group], slices: Mapping[str, tuple[str, int]],
+              options: AnalysisOptions, job: Mapping[str, Any], k_dirs, paths_fn, state: str,
+              timings: dict[str, float], stages: _progress.Stages, t0: float) -> AnalysisRun:
+    """Process 0 after the measurements: gather, sweep, summarize, write ``summary.json``."""
+    n = options.n_circles
+    tallies, kept = _gather(folder, groups, job["segment_pairs"], slices)
     runs = {name: (kept[name], res, text) for name, (text, res) in slices.items()}
     if state == "done":
         return AnalysisRun(folder.read_summary(), runs, state)
+    t1 = time.perf_counter()
     with stages.stage("scaling", len(SCALING_PAIRS) * len(SCALING_DELTAS)) as stage:
-        t1 = time.perf_counter()
         sweep = scaling(directions=options.directions, key=jax.random.fold_in(k_dirs, len(groups)),
                         paths_fn=paths_fn, n_circles=n, axis_circles=options.axis_circles,
                         chunk_size=options.chunk_size)

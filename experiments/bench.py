@@ -1,10 +1,11 @@
-"""Performance benchmark of wedgejax (issue 7): one command, every number on the same inputs.
+"""Performance benchmark of wedgejax: one command, every number on the same inputs.
 
-    python experiments/bench.py            # full run (about 10 minutes on 2 cores)
-    python experiments/bench.py --quick    # N = 5·10⁴ only, smaller side runs: about a minute
+    python experiments/bench.py                    # full run (about 10 minutes on 2 cores)
+    python experiments/bench.py --quick            # N = 5·10⁴ only, smaller side runs
+    python experiments/bench.py --out out/bench    # the output folder (this is the default)
 
-Measures, and writes to ``experiments/results/bench.json`` (machine, versions, date, load) and
-``figures/bench.png``:
+Measures, and writes to ``bench.json`` (machine, versions, date, load), ``bench.png`` and
+``bench_history.jsonl`` in the output folder (never over a file tracked by git):
 
 - ``plan_paths`` throughput (pairs/s) at N = 10⁴, 10⁵, 10⁶ and K = 33, 129, 513 samples:
   wedgejax float32, wedgejax float64 (a subprocess with ``JAX_ENABLE_X64=1``), the NumPy
@@ -14,7 +15,9 @@ Measures, and writes to ``experiments/results/bench.json`` (machine, versions, d
 - compile time of each public entry point (first call minus steady state, fresh process), and
   the time to the first plan of a fresh process with JAX's persistent compilation cache warm;
 - peak memory streaming 10⁷ pairs through the chunked API, next to 10⁶ (bounded: the same);
-- the analyzer's throughput at its defaults on one CPU device and sharded over two;
+- the analyzer's throughput (pairs/s) at its defaults, adaptive and full measurement, on one
+  CPU device and sharded over two in one process; and the job (``run_analysis``) on one process
+  and on two local processes joined by ``jax.distributed``, each after a warm-up run;
 - the machine's memory-write bandwidth floor (``ndarray.fill`` on touched memory, 1 and 2
   threads) and the ratio of wedgejax's output rate (2 × (int32 + float32) per sample) to it.
 
@@ -34,7 +37,6 @@ from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 from bench_planner import (
-    RESULTS,
     ROOT,
     bench_numpy,
     bench_python,
@@ -46,7 +48,6 @@ from bench_planner import (
 
 from wedgejax import default_chunk
 
-FIGURES = ROOT / "figures"
 SIZES, SAMPLES = (10**4, 10**5, 10**6), (33, 129, 513)
 ENTRY_POINTS = ("plan", "plan_paths", "sample", "domain", "path_at")
 HEADLINE = (10**6, 129)
@@ -112,22 +113,84 @@ def _worker(task: str, arg: dict) -> dict:
                 "pairs_per_s": arg["pairs"] / seconds, "checksum": checksum,
                 "invalid_pairs": invalid}
     if task == "analyzer":
-        from wedgejax import _analyze
+        from wedgejax.analysis import analyze_pairs
         pairs = random_pairs(arg["pairs"], seed=3)
         start, goal = (Config(jnp.asarray(pairs[c]), jnp.asarray(pairs[a]))
                        for c, a in (("sc", "sa"), ("gc", "ga")))
         t0 = time.perf_counter()
-        _analyze.analyze_pairs(start, goal, progress=False)
+        analyze_pairs(start, goal, adaptive=arg["adaptive"])
         first = time.perf_counter() - t0
         steady = float("inf")
         for _ in range(3):                                 # best of three steady runs
             t0 = time.perf_counter()
-            result = _analyze.analyze_pairs(start, goal, progress=False)
+            result = analyze_pairs(start, goal, adaptive=arg["adaptive"])
             steady = min(steady, time.perf_counter() - t0)
-        return {"devices": len(jax.devices()), "pairs": arg["pairs"], "first_s": first,
+        return {"devices": len(jax.devices()), "adaptive": arg["adaptive"],
+                "pairs": arg["pairs"], "first_s": first,
                 "steady_s": steady, "pairs_per_s": arg["pairs"] / steady,
                 "discontinuous": int(np.sum(np.asarray(result.discontinuous)))}
+    if task == "analyzer_job":
+        return _analyzer_job(arg)
     raise ValueError(f"unknown worker task {task!r}")
+
+
+def _analyzer_job(arg: dict) -> dict:
+    """``run_analysis`` of ``pairs`` random pairs (no slices, no targeted groups) on this
+    process, or on ``processes`` joined through ``coordinator``; after a warm-up run."""
+    import jax
+
+    from wedgejax.analysis import _distributed, run_analysis
+
+    if arg["processes"] > 1:
+        _distributed.initialize(arg["coordinator"], arg["processes"], arg["id"])
+    small = dict(resolution=1, targeted=0, node_slice=False, progress=False)
+    run_analysis(Path(arg["out"]) / "warm", pairs=arg["warm"], **small)
+    run = run_analysis(Path(arg["out"]) / "timed", pairs=arg["pairs"], **small)
+    if run.summary is None:
+        return {}
+    t = run.summary["timings"]
+    return {"processes": jax.process_count(), "devices": len(jax.devices()),
+            "pairs": arg["pairs"], "measured_s": t["measured"],
+            "pairs_per_s": arg["pairs"] / t["measured"],
+            "discontinuous": run.summary["discontinuous"]}
+
+
+def analyzer_processes(pairs: int, processes: int, folder: Path) -> dict:
+    """:func:`_analyzer_job` on ``processes`` local processes (127.0.0.1, a free port)."""
+    import socket
+
+    with socket.socket() as sock:
+        sock.bind(("127.0.0.1", 0))
+        port = sock.getsockname()[1]
+    out = tempfile.mkdtemp(prefix=f"analyzer-{processes}-", dir=folder)
+    procs = [subprocess.Popen(
+        [sys.executable, __file__, "--worker", "analyzer_job", json.dumps(
+            {"pairs": pairs, "warm": 4096, "processes": processes, "id": i, "out": out,
+             "coordinator": f"127.0.0.1:{port}"})], stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE, text=True) for i in range(processes)]
+    try:
+        outputs = [p.communicate(timeout=1800) for p in procs]
+    finally:
+        for p in procs:
+            if p.poll() is None:
+                p.kill()
+    for p, (_, err) in zip(procs, outputs, strict=True):
+        if p.returncode != 0:
+            raise RuntimeError(f"analyzer_job failed:\n{err[-4000:]}")
+    return json.loads(outputs[0][0].strip().splitlines()[-1])
+
+
+def _targets(folder: Path) -> dict[str, Path]:
+    """The output files in ``folder``; refuses to replace a file tracked by git."""
+    paths = {"json": folder / "bench.json", "figure": folder / "bench.png",
+             "history": folder / "bench_history.jsonl"}
+    tracked = subprocess.run(["git", "-C", str(ROOT), "ls-files", "--full-name", "--",
+                              *map(str, paths.values())], capture_output=True, text=True,
+                             check=False).stdout.split()
+    if tracked:
+        raise SystemExit(f"bench.py: {folder} holds files tracked by git ({', '.join(tracked)}):"
+                         " name another --out")
+    return paths
 
 
 def rss_mib() -> float:
@@ -312,16 +375,18 @@ def plot(result: dict, path: Path) -> None:
 def main(argv=None) -> dict:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--quick", action="store_true", help="reduced sizes, under a minute")
-    ap.add_argument("--out", type=Path, default=RESULTS / "bench.json")
-    ap.add_argument("--figure", type=Path, default=FIGURES / "bench.png")
+    ap.add_argument("--out", type=Path, default=ROOT / "out" / "bench",
+                    help="output folder (default: out/bench, ignored by git)")
     args = ap.parse_args(argv)
+    targets = _targets(args.out)
+    args.out.mkdir(parents=True, exist_ok=True)
     quick = args.quick
     sizes = (5 * 10**4,) if quick else SIZES
     samples = SAMPLES
     repeats = 2 if quick else 5
     python_pairs = 200 if quick else 10**4
     stream_sizes = (10**5, 10**6) if quick else (10**6, 10**7)
-    analyzer_pairs = 1024 if quick else 8192
+    analyzer_pairs = 4096 if quick else 65536
     t_start = time.perf_counter()
     tmp = Path(tempfile.mkdtemp(prefix="wedgejax-bench-"))
 
@@ -362,11 +427,12 @@ def main(argv=None) -> dict:
                                     "chunk": default_chunk(129)})
               for n in stream_sizes]
 
-    # 4. the analyzer on one and two CPU devices.
-    analyzer = [run_worker("analyzer", {"pairs": analyzer_pairs}, env={
+    # 4. the analyzer on one and two CPU devices, and the job on one and two processes.
+    analyzer = [run_worker("analyzer", {"pairs": analyzer_pairs, "adaptive": adaptive}, env={
         "XLA_FLAGS": f"{os.environ.get('XLA_FLAGS', '')} "
                      f"--xla_force_host_platform_device_count={d}".strip()})
-        for d in (1, 2)]
+        for d in (1, 2) for adaptive in (True, False)]
+    analyzer_job = [analyzer_processes(analyzer_pairs * 2, p, tmp) for p in (1, 2)]
 
     # 5. the write-bandwidth floor and the ratio to it.
     floor = bandwidth_floor(256 if quick else 1024)
@@ -386,18 +452,19 @@ def main(argv=None) -> dict:
     result = {"machine": machine(), "quick": quick,
               "command": "python experiments/bench.py" + (" --quick" if quick else ""),
               "throughput": rows, "agreement": checks, "compile": compile_,
-              "chunked_memory": memory, "analyzer": analyzer, "bandwidth": floor,
+              "chunked_memory": memory, "analyzer": analyzer, "analyzer_job": analyzer_job,
+              "bandwidth": floor,
               "headline": {"pairs": headline_n, "num_samples": 129,
                            "wedgejax_over_numpy": wj["pairs_per_s"] / npy["pairs_per_s"],
                            "wedgejax_over_python": wj["pairs_per_s"] / py["pairs_per_s"]},
               "seconds": time.perf_counter() - t_start}
-    args.out.parent.mkdir(parents=True, exist_ok=True)
-    args.out.write_text(json.dumps(result, indent=2))
+    targets["json"].write_text(json.dumps(result, indent=2))
     if not quick:
-        append_history(result, wj, args.out.with_name("bench_history.jsonl"))
-    plot(result, args.figure)
+        append_history(result, wj, targets["history"])
+    plot(result, targets["figure"])
     report(result)
-    print(f"wrote {args.out} and {args.figure} ({result['seconds']:.0f} s)")
+    print(f"wrote {', '.join(str(p) for p in targets.values() if p.exists())} "
+          f"({result['seconds']:.0f} s)")
     h = result["headline"]
     print(f"headline: wedgejax / NumPy at N = {h['pairs']:.0e}, K = 129: "
           f"{h['wedgejax_over_numpy']:.1f}x")
@@ -418,8 +485,8 @@ def append_history(result: dict, headline_row: dict, path: Path) -> None:
             "wedgejax_over_numpy": result["headline"]["wedgejax_over_numpy"],
             "wedgejax_over_python": result["headline"]["wedgejax_over_python"],
             "first_plan_warm_cache_s": result["compile"]["first_plan_warm_cache_s"],
-            "analyzer_pairs_per_s": {str(a["devices"]): a["pairs_per_s"]
-                                     for a in result["analyzer"]},
+            "analyzer_pairs_per_s": {f"{a['devices']}{'' if a['adaptive'] else ' full'}":
+                                     a["pairs_per_s"] for a in result["analyzer"]},
             "floor_gb_per_s": result["bandwidth"]["2_thread_gb_per_s"],
             "ratio_to_floor": result["bandwidth"]["ratio_to_floor"]}
     with path.open("a") as f:
@@ -449,8 +516,12 @@ def report(result: dict) -> None:
               f"inputs {m['input_numpy_mib']:.0f} MiB), {m['pairs_per_s'] / 1e6:.2f} M pairs/s")
     print("\nanalyzer at its defaults:")
     for a in result["analyzer"]:
-        print(f"  {a['devices']} device(s): {a['pairs_per_s']:.0f} pairs/s "
+        mode = "adaptive" if a["adaptive"] else "full"
+        print(f"  {a['devices']} device(s), {mode}: {a['pairs_per_s']:.0f} pairs/s "
               f"({a['pairs']} pairs, {a['steady_s']:.2f} s steady, {a['first_s']:.2f} s first)")
+    for a in result["analyzer_job"]:
+        print(f"  run_analysis on {a['processes']} process(es), {a['devices']} device(s): "
+              f"{a['pairs_per_s']:.0f} pairs/s ({a['pairs']} pairs, {a['measured_s']:.2f} s)")
     b = result["bandwidth"]
     print(f"\nwrite bandwidth floor (ndarray.fill): {b['1_thread_gb_per_s']:.1f} GB/s (1 thread), "
           f"{b['2_thread_gb_per_s']:.1f} GB/s (2 threads); wedgejax writes "

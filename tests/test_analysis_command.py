@@ -58,3 +58,22 @@ def test_help_shows_every_default(capsys) -> None:
                  "(default: 256)", "(default: 1000000)", "(default: 8192)", "--restart",
                  "--coordinator", "--num-processes", "--process-id"):
         assert text in out, text
+
+
+def test_analysis_modules_do_not_draw() -> None:
+    """Only the command imports the maps (lazily); the analysis modules import no drawing."""
+    import ast
+    import pathlib
+
+    import wedgejax.analysis
+
+    folder = pathlib.Path(wedgejax.analysis.__file__).parent
+    for path in sorted(folder.glob("*.py")):
+        names = []
+        for node in ast.walk(ast.parse(path.read_text())):
+            if isinstance(node, ast.Import):
+                names += [a.name for a in node.names]
+            elif isinstance(node, ast.ImportFrom):
+                names.append(("." * node.level) + (node.module or ""))
+        drawing = [n for n in names if "matplotlib" in n or "render" in n]
+        assert drawing == ([] if path.name != "_command.py" else ["wedgejax.render.maps"]), path

@@ -107,7 +107,7 @@ class _Kernel:
         if needed > reserve:
             out, _ = self._run(args, self._fitting(width, needed, planned), planned)
         self.reserve[planned] = self._fitting(width, needed, planned)
-        return {k: np.array(v[:n]) for k, v in out.items()}
+        return {k: np.asarray(v)[:n].copy() for k, v in out.items()}
 
 
 def _larger_sizes(kernel: _Kernel, start: Config, goal: Config, index: np.ndarray,

@@ -23,6 +23,7 @@ def run(capsys, argv: list[str]) -> tuple[int, str]:
     (["--seed", str(2**70)], "--seed: must be"),
     (["--resolution", "0"], "--resolution: must be >= 1"),
     (["--pairs", "-1"], "--pairs: must be >= 0"),
+    (["--pairs", str(2**32)], "fewer than 2**32"),
     (["--resolution", "100000"], "resolution 100000 needs about"),
     (["--num-processes", "2"], "pass all of --coordinator"),
     (["--coordinator", "nowhere", "--num-processes", "2", "--process-id", "0"],

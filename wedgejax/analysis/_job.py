@@ -146,6 +146,8 @@ def _check_sizes(resolution: int, pairs: int, targeted: int, seed: int, n: int) 
                              ("targeted", targeted, 0), ("n_circles", n, 2)):
         if not isinstance(value, int | np.integer) or isinstance(value, bool) or value < low:
             raise ValueError(f"{name} must be an integer >= {low}, got {value!r}")
+    if max(pairs, targeted) >= 2**32:
+        raise ValueError("pairs are indexed by 32-bit integers: pass fewer than 2**32 a group")
     if not isinstance(seed, int | np.integer) or not -2**63 <= seed < 2**63:
         raise ValueError(f"seed must be an integer in -2**63 … 2**63 - 1, got {seed!r}")
     side = n * resolution

@@ -62,6 +62,9 @@ def _measure(start: Config, goal: Config, options: AnalysisOptions, key, paths_f
              explicit: Directions | None = None, index_offset: int = 0,
              update=None) -> AnalysisResult:
     s, g, _ = _flat(start, goal)
+    if not (0 <= index_offset and index_offset + s.shape[0] <= 2**32):
+        raise ValueError(f"pair indices must fit 32 bits: index_offset {index_offset} with "
+                         f"{s.shape[0]} pairs")
     paths_fn = default_paths_fn(options.num_samples, options.n_circles) \
         if paths_fn is None else paths_fn
     key = jax.random.PRNGKey(key) if isinstance(key, int | np.integer) else key

@@ -19,10 +19,11 @@ KAPPA = 10.0
 NUM_SAMPLES = 65
 """Default samples K per path for the analyzer's planner."""
 
-CHUNK_SIZE = 256
-"""Default pairs per chunk (padded to a multiple of the local device count). Small chunks keep
-every output buffer of a chunk under glibc's mmap threshold (32 MB), so it is not mapped afresh
-and page-faulted in on every call."""
+CHUNK_SIZE = 512
+"""Default pairs per chunk (padded to a multiple of the local device count). Chunks this small
+keep every output buffer of a chunk under glibc's mmap threshold (32 MB) even when every
+direction is planned (41 paths a pair), so no buffer is mapped afresh and page-faulted in on
+every call."""
 
 AXIS_CIRCLES = 2
 """Circles per robot for the axis moves (consecutive from a uniform one; n gives every circle)."""

@@ -1,4 +1,4 @@
-"""The continuity analyzer: it must find SPEC s.5's instability set from the code alone.
+"""The continuity analyzer: it must find the planner's instability set from the code alone.
 
 All analyses share one chunk size and K, so the kernels compile once per variant.
 """
@@ -108,7 +108,7 @@ def test_robot_at_vertex_onto_each_circle() -> None:
     """Moving the robot at v onto each circle on either side: all but two directions jump.
 
     P_i = (A at v, B on circle 2): r(P_i) = JB(2). The path continues only where A enters
-    circle 3 on its first half (the zigzag's move out of JB(2), SPEC s.4) or circle 2 on its
+    circle 3 on its first half (the zigzag's move out of JB(2)) or circle 2 on its
     second half (then A, B are on one circle and the first step brings A back to v: JB(2)).
     """
     start, goal = Config.parse("A=1:0,B=2:0.3"), Config.parse(GOAL)
@@ -225,7 +225,7 @@ def test_restricted_moves_keep_node_points() -> None:
 
 @pytest.mark.parametrize("kind", ["U", "V", "W"])
 def test_restricted_jumps_shrink_linearly(kind: str) -> None:
-    """On each of U', V', W' the jump scales like δ (SPEC s.5): bounded J/δ at every δ."""
+    """On each of U', V', W' the jump scales like δ: bounded J/δ at every δ."""
     s, g = targeted_pairs(kind, NUM, 5)
     r = analyze(s, g, restricted=True)
     assert r.valid.all()

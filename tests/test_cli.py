@@ -78,18 +78,19 @@ def test_figures_bad_only(capsys, tmp_path, only):
 
 
 def test_analyze_user_errors_are_one_line(capsys, tmp_path, monkeypatch):
-    import wedgejax._analyze as analyze
+    import wedgejax.analysis._job as analyze
 
-    def boom(**kwargs):
+    def boom(*args, **kwargs):
         raise ZeroDivisionError("division by zero")
 
     monkeypatch.setattr(analyze, "run_analysis", boom)
-    one_line_error(capsys, ["analyze", "--out", str(tmp_path), "--circles", "0"], "division")
+    one_line_error(capsys, ["analyze", "--out", str(tmp_path)], "division")
+    one_line_error(capsys, ["analyze", "--out", str(tmp_path), "--circles", "0"], "--circles")
     a_file = tmp_path / "file.txt"
     a_file.write_text("x")
 
-    def exists(**kwargs):
-        raise FileExistsError(17, "File exists", kwargs["out"])
+    def exists(out, *args, **kwargs):
+        raise FileExistsError(17, "File exists", out)
 
     monkeypatch.setattr(analyze, "run_analysis", exists)
     one_line_error(capsys, ["analyze", "--out", str(a_file)], "File exists")
@@ -97,9 +98,9 @@ def test_analyze_user_errors_are_one_line(capsys, tmp_path, monkeypatch):
 
 
 def test_keyboard_interrupt_exits_130_with_a_line(capsys, tmp_path, monkeypatch):
-    import wedgejax._analyze as analyze
+    import wedgejax.analysis._job as analyze
 
-    def interrupt(**kwargs):
+    def interrupt(*args, **kwargs):
         raise KeyboardInterrupt
 
     monkeypatch.setattr(analyze, "run_analysis", interrupt)

@@ -524,7 +524,7 @@ def test_goal_and_detector_rule_in_words(maps):
     assert "less than 3.2 times when the nudge shrinks 10 times" in rule
     other = maps.detector_rule({"deltas": [1e-2, 1e-4], "kappa": 5.0})
     assert "at least 5 × δ₂" in other and "less than 10 times when the nudge shrinks 100" in other
-    from wedgejax._analyze import KAPPA
+    from wedgejax.analysis import KAPPA
 
     assert f"at least {KAPPA:g} × δ₂" in maps.detector_rule({"deltas": [1e-3, 1e-4]})
 

@@ -10,16 +10,6 @@ Layout (as in the paper): space → retraction → network → planner → domai
 
 from importlib import metadata as _metadata
 
-from ._analyze import (
-    AnalysisResult,
-    Directions,
-    analyze_pairs,
-    jump,
-    make_directions,
-    run_analysis,
-    scaling,
-    summarize,
-)
 from ._differentiable import COSTS, path_cost, plan_length, time_at_unit_speed, travelled_length
 from ._explain import DOMAIN_NAMES, explain
 from ._homology import betti_numbers, topological_complexity
@@ -45,7 +35,6 @@ from ._planner import (
 )
 from ._refine import Refined, RefineStatus, path_clearance, refine
 from ._retract import homotopy, retract
-from ._sampling import random_pairs, slice_grid, targeted_pairs
 from ._space import (
     Config,
     Status,
@@ -57,6 +46,19 @@ from ._space import (
     status,
     validate,
     vertex_distance,
+)
+from .analysis import (
+    AnalysisResult,
+    Directions,
+    analyze_pairs,
+    jump,
+    make_directions,
+    random_pairs,
+    run_analysis,
+    scaling,
+    slice_grid,
+    summarize,
+    targeted_pairs,
 )
 
 try:  # the version is set once, in pyproject.toml, and read from the installed metadata

@@ -37,7 +37,7 @@ if TYPE_CHECKING:
     from matplotlib.axes import Axes
     from matplotlib.figure import Figure
 
-    from .._analyze import AnalysisResult
+    from ..analysis import AnalysisResult
 
 __all__ = ["slice_images", "jump_map", "detection_map", "domain_map", "scaling_plot",
            "jump_figure", "detection_figure", "domains_figure", "scaling_figure",
@@ -76,7 +76,7 @@ detection, the highest domain of its block."""
 
 def slice_images(result: AnalysisResult, resolution: int, n_circles: int = 3
                  ) -> dict[str, np.ndarray]:
-    """Per-sample arrays of a :func:`~wedgejax._sampling.slice_grid` result as images.
+    """Per-sample arrays of a :func:`~wedgejax.analysis.slice_grid` result as images.
 
     Args:
         result: the analysis of the slice's nR · nR starts, in the grid's order.
@@ -422,7 +422,7 @@ def scaling_plot(ax: Axes, scaling: Mapping[str, Any]) -> list[tuple[str, float]
     Args:
         ax: the axes to draw on.
         scaling: ``{"deltas": [...], "jump": {name: [J per δ]}}``
-            (:func:`~wedgejax._analyze.scaling`).
+            (:func:`~wedgejax.analysis.scaling`).
 
     Returns:
         ``[(name, slope), ...]``.
@@ -556,7 +556,7 @@ def detector_rule(summary: Mapping[str, Any]) -> str:
     d1, d2 = summary["deltas"][-2:]
     kappa = summary.get("kappa")
     if kappa is None:
-        from .._analyze import KAPPA as kappa
+        from ..analysis import KAPPA as kappa
     r = d1 / d2
     return (f"The analyzer nudges each start by δ₁ = {d1:g} and δ₂ = {d2:g} in several "
             f"directions. A start counts as a jump when, at δ₂, the path moves by at least "
@@ -972,7 +972,7 @@ def save_maps(out: str | os.PathLike, slices: Mapping[str, tuple[AnalysisResult,
         out: the output folder (created if missing).
         slices: name → ``(result, resolution, P_f text)``; ``"slice"`` (a generic P_f) is
             required, ``"node_slice"`` (a node-point P_f) joins the domain map when present.
-        summary: the run's summary (:func:`~wedgejax._analyze.summarize` numbers, with
+        summary: the run's summary (:func:`~wedgejax.analysis.summarize` numbers, with
             ``"scaling"`` for the scaling map).
         n_circles: n, the number of circles.
         dpi: resolution of the PNGs.

@@ -25,7 +25,7 @@ import functools
 
 import numpy as np
 
-__all__ = ["Network", "network", "Route", "routes", "route_moves", "ROUTES"]
+__all__ = ["Network", "network", "Route", "routes", "route_moves", "ROUTES", "NODE", "CROSS", "DIAGONAL"]
 
 ROUTES = ("zigzag", "shortest")
 """Route policies: ``"zigzag"`` follows the paper's zigzag circle (n = 3; for other n, where no

@@ -36,11 +36,6 @@ def animate_plan(path: str | os.PathLike, frames: int = 80, dpi: int = 88,
     Raises:
         ValueError: a configuration of ``pair`` does not parse or is invalid.
     """
-    from matplotlib.backends.backend_agg import FigureCanvasAgg
-    from matplotlib.figure import Figure
-    from PIL import Image
-
-    from .._network import network
     from .._planner import plan_paths
 
     case = sample_case(pair)
@@ -48,8 +43,26 @@ def animate_plan(path: str | os.PathLike, frames: int = 80, dpi: int = 88,
     circle, angle = np.asarray(samples.circle), np.asarray(samples.angle, float)
     t = np.linspace(0.0, 1.0, frames)
     segment = np.clip(np.searchsorted(case.t_edges, t, side="right") - 1, 0, len(case.step) - 1)
-    net = network(case.plan.n_circles)
+    steps = [STEP_NAMES[int(case.step[segment[k]])] for k in range(frames)]
+    images = _frames(circle, angle, t, steps, pair, case.plan.n_circles, dpi)
+    durations = [frame_ms] * frames
+    durations[0] = durations[-1] = 1200
+    path = Path(path)
+    images[0].save(path, save_all=True, append_images=images[1:], duration=durations, loop=0,
+                   optimize=True)
+    return path
 
+
+def _frames(circle: np.ndarray, angle: np.ndarray, t: np.ndarray, steps: list[str],
+            pair: tuple[str, str], n_circles: int, dpi: int) -> list:
+    """The GIF's frames: a static picture drawn once, the moving artists blitted on a copy."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+    from PIL import Image
+
+    from .._network import network
+
+    net = network(n_circles)
     fig = Figure(figsize=(8.0, 4.2), dpi=dpi, layout="constrained")
     canvas = FigureCanvasAgg(fig)
     ax_g, ax_x = fig.subplots(1, 2)
@@ -58,7 +71,6 @@ def animate_plan(path: str | os.PathLike, frames: int = 80, dpi: int = 88,
     draw.network_flat(ax_x, net, color=draw.KIND_COLOR["faint"], lw=1.4)
     draw.flat_path(ax_x, circle, angle, color="#fda4af", lw=1.2, arrow=False, zorder=4)
     title = fig.suptitle(f"P_i = {pair[0]}  →  P_f = {pair[1]}", fontsize=10)
-    # Blitting: draw the static picture once, then only the moving artists on a copy of it.
     canvas.draw()
     fig.set_layout_engine("none")
     title.set_animated(True)
@@ -71,7 +83,7 @@ def animate_plan(path: str | os.PathLike, frames: int = 80, dpi: int = 88,
     state = ax_x.plot([], [], "o", ms=8, color="#e11d48", mec="white", zorder=9,
                       animated=True)[0]
     images = []
-    for k in range(frames):
+    for k in range(len(t)):
         canvas.restore_region(background)
         for r in range(2):
             xy = geo.gamma_xy(circle[k, r], angle[k, r], net.n)
@@ -86,14 +98,8 @@ def animate_plan(path: str | os.PathLike, frames: int = 80, dpi: int = 88,
             line.remove()
         state.set_data(*[[c] for c in geo.flat_xy(circle[k], angle[k])])
         ax_x.draw_artist(state)
-        step = STEP_NAMES[int(case.step[segment[k]])]
-        title.set_text(f"P_i = {pair[0]}  →  P_f = {pair[1]}    t = {t[k]:.2f}  ({step} step)")
+        title.set_text(f"P_i = {pair[0]}  →  P_f = {pair[1]}    t = {t[k]:.2f}  ({steps[k]} step)")
         fig.draw_artist(title)
         rgba = np.asarray(canvas.buffer_rgba())
         images.append(Image.fromarray(rgba[..., :3]).quantize(colors=64, method=2))
-    durations = [frame_ms] * frames
-    durations[0] = durations[-1] = 1200
-    path = Path(path)
-    images[0].save(path, save_all=True, append_images=images[1:], duration=durations, loop=0,
-                   optimize=True)
-    return path
+    return images

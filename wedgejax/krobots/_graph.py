@@ -222,7 +222,6 @@ def _vertex_tables(n: int, k: int):
     return circle[order], slot[order], counts[order], at_v[order]
 
 
-@functools.cache
 def graph(n_circles: int, n_robots: int) -> Graph:
     """The graph G of ``n_robots`` robots on the wedge of ``n_circles`` circles (cached).
 
@@ -236,7 +235,11 @@ def graph(n_circles: int, n_robots: int) -> Graph:
     Raises:
         ValueError: for sizes that are not integers ≥ 1, or beyond :data:`MAX_VERTICES`.
     """
-    n, k = _check_sizes(n_circles, n_robots)
+    return _graph(*_check_sizes(n_circles, n_robots))
+
+
+@functools.cache
+def _graph(n: int, k: int) -> Graph:
     circle, slot, counts, at_v = _vertex_tables(n, k)
     angle = _angles(circle, slot, counts)
     num_empty = len(at_v) - _num_v_vertices(n, k)

@@ -138,7 +138,8 @@ def homotopy_k(cfg: Config, t: Float[Array, "*batch"] | float, n_circles: int) -
     edge, s = locate(cfg, n_circles)
     lifted = edge_point(edge, s, n_circles, cfg.angle.shape[-1], cfg.angle.dtype)
     t = jnp.asarray(t, cfg.angle.dtype)[..., None]
-    moved = (1.0 - t) * cfg.angle + t * lifted
+    moved = jnp.where(t == 1, lifted, (1.0 - t) * cfg.angle + t * lifted)
+    moved = jnp.where(t == 0, cfg.angle, moved)
     at_v = (s == 0)[..., None] & (cfg.angle == 0)
     angle = wrap(moved, at_v)
     return Config(jnp.broadcast_to(cfg.circle, angle.shape), angle)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import jax
 import numpy as np
 from hypothesis import strategies as st
 
@@ -67,5 +68,8 @@ def pairwise_clearance(circle, start, end) -> np.ndarray:
         return np.full((*np.shape(circle)[:-1], 1), np.inf)
     pick = np.stack([i, j], -1)                       # (pairs, 2)
     c = np.asarray(circle)[..., pick]
-    return np.asarray(wj.linear_min_separation(c, np.asarray(start)[..., pick],
-                                               np.asarray(end)[..., pick]))
+    return np.asarray(_clearance(c, np.asarray(start)[..., pick], np.asarray(end)[..., pick]))
+
+
+_clearance = jax.jit(wj.linear_min_separation)
+gamma_distance = jax.jit(wj.gamma_distance)

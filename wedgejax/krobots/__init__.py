@@ -7,6 +7,7 @@ vertex, follows a fixed route and reverses: continuous on three domains U', V', 
 """
 
 from ._config import CYCLIC_ORDER, format_k, parse_k, status_k, validate_k
+from ._explain import describe_vertex, explain_k
 from ._graph import Graph, count_edges, count_vertices, graph, vertex_index
 from ._homology import (
     betti_numbers,
@@ -26,5 +27,6 @@ __all__ = [
     "betti_numbers", "graph_betti_numbers", "gal_euler_characteristics",
     "wedge_euler_characteristic", "topological_complexity",
     "Routes", "route_tables", "ROUTE_TABLE_MAX_VERTICES",
+    "explain_k", "describe_vertex",
     "KPlan", "plan_k", "sample_k", "plan_paths_k", "domain_k",
 ]

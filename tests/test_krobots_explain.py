@@ -33,5 +33,6 @@ def test_vertices_and_errors():
     start = wj.Config.of([[0, 1, 0]] * 2, [[0.2, 0.5, 0.6]] * 2)
     with pytest.raises(ValueError, match="single plan"):
         explain_k(plan_k(start, start, 2))
-    same = plan_k(start[0], start[0], 2)
-    assert explain_k(same)[-1].endswith("P_i = P_f)")
+    bad = wj.Config.of([0, 1, 0], [0.2, 0.5, 0.2])
+    with pytest.raises(ValueError, match="collision"):
+        explain_k(plan_k(bad, bad, 2, check=False))

@@ -7,7 +7,8 @@ import functools
 import jax
 import jax.numpy as jnp
 import numpy as np
-from hypothesis import given
+import pytest
+from hypothesis import given, settings
 from hypothesis import strategies as st
 from test_krobots_support import k_configs, pairwise_clearance, stack
 
@@ -18,6 +19,7 @@ from wedgejax.krobots._retract import homotopy_k, locate, normalized_distance, r
 # Every (n, k) compiles its own kernels (about 1.5 s each on a loaded 2-core machine): the
 # default suite draws from a spread of sizes, the slow marker covers all n, k = 1 … 4.
 SIZES = [(1, 3), (2, 1), (2, 4), (3, 2), (3, 3), (4, 4)]
+ALL = [(n, k) for n in range(1, 5) for k in range(1, 5)]
 
 
 @functools.cache
@@ -28,8 +30,8 @@ def kernels(n):
 
 
 @st.composite
-def batches(draw, size=8, generic=False):
-    n, k = draw(st.sampled_from(SIZES))
+def batches(draw, size=8, generic=False, sizes=tuple(SIZES)):
+    n, k = draw(st.sampled_from(sizes))
     return n, k, stack(draw(st.lists(k_configs(n, k, generic), min_size=size, max_size=size)))
 
 
@@ -58,6 +60,14 @@ def test_h_from_identity_to_r_and_r_fixes_g(case):
     assert order(r, n) == order(cfg, n)
     at_v = np.asarray(cfg.angle) == 0
     assert (np.asarray(r.angle)[at_v] == 0).all() and (np.asarray(r.angle)[~at_v] > 0).all()
+
+
+@pytest.mark.slow
+@settings(max_examples=60)
+@given(batches(sizes=tuple(ALL)), st.floats(0, 1))
+def test_all_sizes(case, t):
+    test_h_from_identity_to_r_and_r_fixes_g.hypothesis.inner_test(case)
+    test_h_is_collision_free_and_keeps_orders.hypothesis.inner_test(case, t)
 
 
 @given(batches(), st.floats(0, 1))

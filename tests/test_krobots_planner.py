@@ -170,3 +170,14 @@ def test_spanning_tree_routes_for_a_large_graph():
                         [[0.5, 0.5, 0.5, 0.5, 0.5], [0.1, 0.3, 0.5, 0.7, 0.9]])
     p = plan_k(start, goal, n)
     check_plan(p, start, goal)
+
+
+def test_jit_and_vmap_agree_with_the_batched_call():
+    start = wj.Config.of([[0, 1, 2], [0, 0, 1]], [[0.2, 0.6, 0.4], [0.1, 0.3, 0.0]])
+    goal = wj.Config.of([[2, 2, 0], [1, 1, 1]], [[0.3, 0.7, 0.1], [0.2, 0.4, 0.6]])
+    batched = plan_paths_k(start, goal, 9, 3)
+    mapped = jax.vmap(lambda a, b: sample_k(plan_k(a, b, 3), 9))(start, goal)
+    np.testing.assert_array_equal(mapped.angle, batched.angle)
+    np.testing.assert_array_equal(mapped.circle, batched.circle)
+    domains = jax.jit(lambda a, b: plan_k(a, b, 3).domain)(start, goal)
+    np.testing.assert_array_equal(domains, [0, 1])          # robot C at v in the second start

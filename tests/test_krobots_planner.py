@@ -181,3 +181,26 @@ def test_jit_and_vmap_agree_with_the_batched_call():
     np.testing.assert_array_equal(mapped.circle, batched.circle)
     domains = jax.jit(lambda a, b: plan_k(a, b, 3).domain)(start, goal)
     np.testing.assert_array_equal(domains, [0, 1])          # robot C at v in the second start
+
+
+@pytest.mark.parametrize("k", [1, 2, 3])
+def test_one_circle_two_rules_and_no_jump_at_v(k):
+    eps = 1e-5
+    angles = [0.0] + [(i + 0.5) / (k + 0.5) for i in range(1, k)]
+    at_v = wj.Config.of([0] * k, angles)
+    goal = wj.Config.of([0] * k, [(a + 0.3) % 1 for a in angles[:1]] + [
+        (a + 0.3) % 1 for a in angles[1:]])
+    goal = wj.Config(goal.circle, jnp.sort(goal.angle)) if k == 1 else wj.Config.of(
+        [0] * k, [0.3] + [(a + 0.3) for a in angles[1:] if a + 0.3 < 1] + [
+            (a + 0.3) - 1 for a in angles[1:] if a + 0.3 >= 1])
+    keep = same_component(at_v[None], goal[None], 1)
+    if not keep.all():
+        pytest.skip("the shifted goal changes the cyclic order")
+    near = wj.Config.of([[0] * k] * 2, [[eps, *angles[1:]], [1 - eps, *angles[1:]]])
+    base = plan_paths_k(at_v, goal, 65, 1)
+    paths = plan_paths_k(near, wj.Config(jnp.broadcast_to(goal.circle, (2, k)),
+                                         jnp.broadcast_to(goal.angle, (2, k))), 65, 1)
+    assert np.asarray(wj.config_distance(paths, base[None])).max() < 100 * eps
+    assert set(np.asarray(plan_k(near, wj.Config(jnp.broadcast_to(goal.circle, (2, k)),
+                                                  jnp.broadcast_to(goal.angle, (2, k))),
+                                 1).domain).tolist()) <= {0, 1}

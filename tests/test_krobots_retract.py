@@ -116,3 +116,23 @@ def test_generic_points_lie_on_open_edges(case):
     edge, s = jax.jit(functools.partial(locate, n_circles=n))(cfg)
     if k > 1:
         assert ((np.asarray(s) > 0) & (np.asarray(s) < 1)).all()
+
+
+@pytest.mark.parametrize("n, k", SIZES)
+def test_every_point_of_g_is_fixed(n, k):
+    from wedgejax.krobots import graph
+    from wedgejax.krobots._retract import edge_point, wrap
+
+    g = graph(n, k)
+    rng = np.random.default_rng(n * 10 + k)
+    edge = rng.integers(0, g.num_edges, 64)
+    s = rng.choice([0.0, 1.0, 0.5, 1e-3, 0.999, *rng.random(59)], 64)
+    lifted = edge_point(jnp.asarray(edge), jnp.asarray(s, jnp.float32), n, k, jnp.float32)
+    points = wj.Config(jnp.asarray(np.maximum(g.edge_circles[edge], 0)),
+                       wrap(lifted, jnp.asarray(s == 0)[:, None]))
+    retract, _, _ = kernels(n)
+    np.testing.assert_allclose(retract(points).angle, points.angle, atol=2e-6)
+    got_edge, got_s = jax.jit(functools.partial(locate, n_circles=n))(points)
+    inner = (s > 0) & (s < 1)
+    np.testing.assert_array_equal(np.asarray(got_edge)[inner], edge[inner])
+    np.testing.assert_allclose(np.asarray(got_s), s, atol=2e-6)

@@ -18,8 +18,10 @@ true discontinuities are the pairs with a robot at v in P_i or P_f, where u_i ju
 the v-vertex and the 2n v-empty vertices around it.
 
 For n = 1 the robots keep their cyclic order: pairs in different components of Conf_k(S¹)
-get the status :data:`~wedgejax.krobots.CYCLIC_ORDER` (eagerly a ``ValueError``); the others
-are planned by the same rules within their component of G (a cycle).
+get the status :data:`~wedgejax.krobots.CYCLIC_ORDER` (eagerly a ``ValueError``). Within a
+component (a cycle of G) the main step is the two-rule planner of :mod:`._circle` (the first and
+third steps are stays): domain 0 = the shorter way round (r(P_i), r(P_f) not antipodal on the
+cycle), 1 = antipodal, forwards; a robot at v is an ordinary point there.
 """
 
 from __future__ import annotations
@@ -35,6 +37,7 @@ from .._jit import is_concrete
 from .._planner import FINAL, FIRST, MAIN, PRELIMINARY, THIRD, _times
 from .._space import Config, Status, safe_divide
 from .._types import Array, Bool, Float, Int
+from ._circle import arc_segments
 from ._config import CYCLIC_ORDER, check_container, raise_invalid, status_k, validate_k
 from ._graph import graph
 from ._retract import edge_point, locate, wrap
@@ -53,7 +56,8 @@ class KPlan:
         start, end: float ``(*batch, S, k)`` angles at the segment's ends (1 = v from above).
         step: int32 ``(*batch, S)`` the algorithm step of each segment (0 … 4).
         vertices: int32 ``(*batch, 2)`` u_i, u_f (vertex ids of :func:`graph`).
-        domain: int32 ``(*batch,)`` 0 = U', 1 = V', 2 = W' (−1 for an invalid pair).
+        domain: int32 ``(*batch,)`` 0 = U', 1 = V', 2 = W' (n = 1: 0 = not antipodal, 1 =
+            antipodal on the cycle); −1 for an invalid pair.
         status: int32 ``(*batch,)`` 0, a :class:`wedgejax.Status` code, or
             :data:`~wedgejax.krobots.CYCLIC_ORDER`; invalid pairs have NaN angles.
         n_circles: static n.
@@ -101,7 +105,7 @@ def _ends(cfg: Config, n: int):
     vertex = jnp.where(s == 0, w, u)
     far = jnp.where((s == 0)[..., None], lifted, jnp.asarray(g.edge_end, cfg.angle.dtype)[edge])
     on_vertex = (s == 0) | (s == 1)
-    return vertex, lifted, far, on_vertex
+    return vertex, lifted, far, on_vertex, edge, s
 
 
 def _route(cur, target, n: int, k: int, dtype):
@@ -138,8 +142,8 @@ def _segments(start: Config, goal: Config, n: int):
     start = Config(jnp.where(ok, start.circle, safe.circle), jnp.where(ok, start.angle,
                                                                          safe.angle))
     goal = Config(jnp.where(ok, goal.circle, safe.circle), jnp.where(ok, goal.angle, safe.angle))
-    u_i, r_i, far_i, vert_i = _ends(start, n)
-    u_f, r_f, far_f, vert_f = _ends(goal, n)
+    u_i, r_i, far_i, vert_i, edge_i, s_i = _ends(start, n)
+    u_f, r_f, far_f, vert_f, edge_f, s_f = _ends(goal, n)
     component = jnp.asarray(route_tables(n, k).component)
     apart = component[u_i] != component[u_f]
     code = jnp.where((code == Status.OK) & apart, CYCLIC_ORDER, code)
@@ -147,8 +151,15 @@ def _segments(start: Config, goal: Config, n: int):
     dtype = start.angle.dtype
     head = [(start.circle, start.angle, r_i), (start.circle, r_i, far_i)]
     tail = [(goal.circle, far_f, r_f), (goal.circle, r_f, goal.angle)]
-    main = _route(u_i, target, n, k, dtype)
-    domain = vert_i.astype(jnp.int32) + vert_f.astype(jnp.int32)
+    if n == 1:
+        pieces, domain = arc_segments(edge_i, s_i, edge_f, s_f, component[u_i], k, dtype)
+        head[1], tail[0] = (start.circle, r_i, r_i), (goal.circle, r_f, r_f)
+        e_circles = jnp.asarray(graph(1, k).edge_circles)
+        main = [(e_circles[e], edge_point(e, a, 1, k, dtype), edge_point(e, b, 1, k, dtype))
+                for e, a, b in pieces]
+    else:
+        main = _route(u_i, target, n, k, dtype)
+        domain = vert_i.astype(jnp.int32) + vert_f.astype(jnp.int32)
     domain = jnp.where(code == Status.OK, domain, -1)
     return [*head, *main, *tail], jnp.stack([u_i, u_f], -1), domain, code
 

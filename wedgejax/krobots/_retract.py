@@ -6,8 +6,9 @@ vertex of G the first and last robot of each circle have d̃ = 1 and the others 
 
 r(P): let r* be the robot of least d̃ (the lowest label on ties), d̃₁ its value and d̃₂ the least
 value of the others (∞ for k = 1), and s = min(1, max(d̃₁, d̃₁/d̃₂)). r* is first or last on
-its circle c (nearest v on its side). r(P) is the point at parameter s of the edge "r* at v,
-the others' type ↔ r* entering c on its side": every robot at (1 − s)·θ_start + s·θ_end
+its circle c (nearest v on its side; last iff θ* > ½). r(P) is the point at parameter s of the
+edge "r* at v, the others' type ↔ r* entering c on its side": every robot at
+(1 − s)·θ_start + s·θ_end
 (:class:`~wedgejax.krobots.Graph` edge tables), so s = 0 is the v-vertex and s = 1 the
 v-empty vertex of P's own type. H_t(P) = (1 − t)·P + t·r(P), robot by robot in θ on its own
 circle.
@@ -81,9 +82,10 @@ def locate(cfg: Config, n_circles: int) -> tuple[Int[Array, "*batch"], Float[Arr
     d2 = jnp.min(jnp.where(is_star, jnp.inf, d), axis=-1)
     s = jnp.minimum(1.0, jnp.maximum(d1, safe_divide(d1, d2, default=0.0)))
     circle_star = jnp.take_along_axis(cfg.circle, star[..., None], -1)
-    theta_star = jnp.take_along_axis(cfg.angle, star[..., None], -1)
-    below = (cfg.circle == circle_star) & (cfg.angle > 0) & (cfg.angle < theta_star)
-    side = jnp.any(below & ~is_star, axis=-1).astype(jnp.int32)        # 1: r* is last
+    theta_star = jnp.take_along_axis(cfg.angle, star[..., None], -1)[..., 0]
+    # r* is last on its circle iff θ* > ½: a robot of that circle nearer v on the same side
+    # would have a smaller d̃ (same m), and θ* = ½ leaves room for no other robot there.
+    side = (theta_star > 0.5).astype(jnp.int32)
     w = vertex_index(cfg.circle, cfg.angle, star, n_circles, xp=jnp)
     edge = 2 * n_circles * (w - g.num_empty) + 2 * circle_star[..., 0] + side
     return edge.astype(jnp.int32), s.astype(cfg.angle.dtype)

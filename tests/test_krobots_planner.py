@@ -204,3 +204,17 @@ def test_one_circle_two_rules_and_no_jump_at_v(k):
     assert set(np.asarray(plan_k(near, wj.Config(jnp.broadcast_to(goal.circle, (2, k)),
                                                   jnp.broadcast_to(goal.angle, (2, k))),
                                  1).domain).tolist()) <= {0, 1}
+
+
+def test_v_empty_vertex_preimages_are_removable():
+    # A and B tie (d̃ = 0.5 each): r(P_i) is a v-empty vertex (domain V'), but moving A either
+    # way (onto an open edge, domain U') changes the path by O(δ) only.
+    start = wj.Config.of([0, 1, 2], [0.25, 0.75, 0.5])
+    goal = wj.Config.of([2, 2, 0], [0.3, 0.7, 0.1])
+    assert int(plan_k(start, goal, 3).domain) == 1
+    base = plan_paths_k(start, goal, 65, 3)
+    for delta in (1e-4, -1e-4):
+        moved = wj.Config(start.circle, start.angle.at[0].add(delta))
+        assert int(plan_k(moved, goal, 3).domain) == 0
+        d = np.asarray(wj.config_distance(plan_paths_k(moved, goal, 65, 3), base))
+        assert d.max() < 100 * abs(delta)

@@ -27,10 +27,11 @@ import jax.numpy as jnp
 import numpy as np
 from tqdm import tqdm
 
+from wedgejax import Status
 from wedgejax._differentiable import plan_length
 from wedgejax._optimal import discretization_bound, optimal_length
 from wedgejax._planner import plan, plan_paths
-from wedgejax._refine import RefineStatus, refine
+from wedgejax._refine import refine
 from wedgejax._space import Config, status
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -147,7 +148,7 @@ def main() -> None:
         timings[f"refine {route}"] = time.perf_counter() - t0
         lengths[f"refined {route}"] = refined
         codes[route] = {name: int(np.sum(code == value)) for name, value in
-                        vars(RefineStatus).items() if name.isupper() and name != "MESSAGES"}
+                        vars(Status).items() if name.isupper() and name != "MESSAGES"}
     t0 = time.perf_counter()
     upper = np.min(np.stack(list(lengths.values())), axis=0)
     optimum = optimal_length(start, goal, resolution=args.resolution, upper=upper,

@@ -92,7 +92,7 @@ def test_no_import_cycle_among_the_package_modules():
                 graph.add_edge(name, target)
     cycles = [c for c in nx.simple_cycles(graph) if not all(_is_package(m) for m in c)]
     cycles = [c for c in cycles if not any(
-        _is_package(a) and b.startswith(a + ".") for a, b in zip(c, c[1:] + c[:1]))]
+        _is_package(a) and b.startswith(a + ".") for a, b in zip(c, c[1:] + c[:1], strict=True))]
     assert cycles == []
 
 
@@ -106,7 +106,8 @@ def test_core_never_imports_rendering():
 
 
 def test_the_cycle_check_sees_lazy_imports():
-    tree = ast.parse("def f():\n    import importlib\n    importlib.import_module('wedgejax._space')\n")
+    code = "def f():\n    import importlib\n    importlib.import_module('wedgejax._space')\n"
+    tree = ast.parse(code)
     assert _imports("wedgejax._planner", tree, set(_modules())) == {"wedgejax._space"}
 
 

@@ -7,9 +7,11 @@ import pytest
 from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
+from wedgejax import Status
 from wedgejax._differentiable import travelled_length
+from wedgejax._geometry import is_regular, lift, path_clearance
 from wedgejax._planner import plan_paths
-from wedgejax._refine import RefineStatus, is_regular, lift, path_clearance, refine
+from wedgejax._refine import refine
 from wedgejax._space import Config, gamma_distance, separation
 
 SAMPLES = 33
@@ -77,8 +79,8 @@ def test_batched_with_status_per_path(refined) -> None:
     assert res.status.shape == res.length.shape == res.steps.shape == (2, len(PAIRS))
     # Pair 3's plan has length 1 = d_Γ(a_i, a_f) + d_Γ(b_i, b_f), nothing is shorter: kept.
     kept = np.arange(len(PAIRS)) == 3
-    assert np.all(res.status[:, kept] == RefineStatus.KEPT_INPUT)
-    assert np.all(np.isin(res.status[:, ~kept], [RefineStatus.CONVERGED, RefineStatus.MAX_STEPS]))
+    assert np.all(res.status[:, kept] == Status.KEPT_INPUT)
+    assert np.all(np.isin(res.status[:, ~kept], [Status.CONVERGED, Status.MAX_STEPS]))
     assert np.all(res.steps <= STEPS)
     # Each path stops on its own (vmap freezes finished ones); alone, a path ends up the same
     # (up to rounding, amplified over hundreds of steps).
@@ -145,7 +147,7 @@ def test_detects_collisions_inside_a_piece() -> None:
         path = Config(jnp.asarray(np.repeat(circle, [1, SAMPLES - 1], 0), jnp.int32),
                       jnp.asarray(np.repeat(angle, [1, SAMPLES - 1], 0), jnp.float32))
         res = refine(path, max_steps=STEPS)
-        assert int(res.status) == RefineStatus.INVALID_INPUT
+        assert int(res.status) == Status.INVALID_INPUT
         np.testing.assert_array_equal(res.paths.angle, path.angle)
 
 
@@ -153,14 +155,14 @@ def test_invalid_and_straight_inputs_are_returned() -> None:
     path = plan_paths(Config.parse(PAIRS[0][0]), Config.parse(PAIRS[0][1]), SAMPLES)
     bad = Config(path.circle, path.angle.at[5, 0].set(jnp.nan))
     res = refine(bad, max_steps=STEPS)
-    assert int(res.status) == RefineStatus.INVALID_INPUT
+    assert int(res.status) == Status.INVALID_INPUT
     np.testing.assert_array_equal(res.paths.angle, bad.angle)
     # A uniform straight motion is already shortest: nothing shorter, the input comes back.
     s = jnp.linspace(0.0, 1.0, SAMPLES)[:, None]
     straight = Config(jnp.broadcast_to(jnp.array([0, 1]), (SAMPLES, 2)),
                       jnp.array([0.1, 0.6]) + s * jnp.array([0.3, 0.2]))
     res = refine(straight, max_steps=STEPS)
-    assert int(res.status) == RefineStatus.KEPT_INPUT
+    assert int(res.status) == Status.KEPT_INPUT
     np.testing.assert_array_equal(res.paths.angle, straight.angle)
     with pytest.raises(ValueError, match="K >= 3"):
         refine(Config(straight.circle[:2], straight.angle[:2]))

@@ -7,14 +7,13 @@ import numpy as np
 import pytest
 
 import wedgejax as wj
-from wedgejax._space import Status as SpaceStatus
 from wedgejax._status import Status, message
 
 VALID = ("A=1:0.2,B=2:0.7", "A=3:0.4,B=3:0.9")
 
 
 def test_every_code_has_a_message_and_one_enumeration_serves_everyone():
-    assert SpaceStatus is Status and wj.Status is Status and wj.RefineStatus is Status
+    assert wj.Status is Status
     assert Status.OK == 0 and Status.CONVERGED is Status.OK
     codes = [int(s) for s in Status]
     assert len(set(codes)) == len(codes)

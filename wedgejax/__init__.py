@@ -1,17 +1,22 @@
-"""wedgejax: collision-free motion planning for two robots on a wedge of circles, in JAX.
+"""wedgejax: collision-free motion planning for robots on a wedge of circles, in JAX.
 
 The configuration space X = C²(Γ) of two robots on Γ = ∨ₙ S¹ deformation-retracts onto a graph
 N ≃ ∨_b S¹ with b = 3n(n−1) + 1, so TC(X) = 3 for n ≥ 2. The planner retracts P to N, moves to a
 node, follows a fixed route (the paper's zigzag circle for n = 3) and reverses; it is continuous
-on each of three domains U', V', W'. See ``SPEC.md`` of the project for every convention.
+on each of three domains U', V', W'. The model and its conventions are written out in the
+documentation (``docs/model.md``); :mod:`wedgejax.krobots` plans any number of robots.
 
-Layout (as in the paper): space → retraction → network → planner → domains → analyzer → figures.
+Layout: space → retraction → network → planner → domains; the analyzer (:mod:`wedgejax.analysis`)
+treats the planner as a black box; drawing lives in :mod:`wedgejax.render`, which the core never
+imports.
 """
 
 from importlib import metadata as _metadata
 
+from . import krobots
 from ._differentiable import COSTS, path_cost, plan_length, time_at_unit_speed, travelled_length
 from ._explain import DOMAIN_NAMES, explain
+from ._geometry import is_regular, lift, path_clearance
 from ._homology import betti_numbers, topological_complexity
 from ._network import CROSS, DIAGONAL, NODE, ROUTES, Network, Route, network, route_moves, routes
 from ._optimal import discretization_bound, optimal_length, optimal_path
@@ -33,11 +38,10 @@ from ._planner import (
     plan_paths_chunked,
     sample,
 )
-from ._refine import Refined, RefineStatus, path_clearance, refine
+from ._refine import Refined, refine
 from ._retract import homotopy, retract
 from ._space import (
     Config,
-    Status,
     collides,
     config_distance,
     gamma_distance,
@@ -47,6 +51,7 @@ from ._space import (
     validate,
     vertex_distance,
 )
+from ._status import Status
 from .analysis import (
     AnalysisResult,
     Directions,
@@ -78,12 +83,13 @@ def __getattr__(name: str):
     raise AttributeError(f"module 'wedgejax' has no attribute {name!r}")
 
 __all__ = [
+    "krobots",
     "Config", "Status", "validate", "status", "collides", "separation", "vertex_distance",
     "gamma_distance", "config_distance", "linear_min_separation",
     "homotopy", "retract",
     "render_figures", "FIGURES",
     "travelled_length", "plan_length", "time_at_unit_speed", "path_cost", "COSTS",
-    "refine", "Refined", "RefineStatus", "path_clearance",
+    "refine", "Refined", "path_clearance", "lift", "is_regular",
     "optimal_length", "optimal_path", "discretization_bound", "plan_paths_chunked",
     "default_chunk",
     "jump", "analyze_pairs", "AnalysisResult", "Directions", "make_directions", "run_analysis",

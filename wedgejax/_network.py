@@ -25,7 +25,8 @@ import functools
 
 import numpy as np
 
-__all__ = ["Network", "network", "Route", "routes", "route_moves", "ROUTES", "NODE", "CROSS", "DIAGONAL"]
+__all__ = ["Network", "network", "Route", "routes", "route_moves", "ROUTES", "NODE", "CROSS",
+           "DIAGONAL"]
 
 ROUTES = ("zigzag", "shortest")
 """Route policies: ``"zigzag"`` follows the paper's zigzag circle (n = 3; for other n, where no

@@ -60,12 +60,7 @@ from ._space import Config, as_config, status
 from ._status import Status
 from ._types import Array, Float, Int
 
-__all__ = ["Refined", "RefineStatus", "refine"]
-
-
-RefineStatus = Status
-"""The outcome codes of :func:`refine`, members of the one :class:`~wedgejax.Status` model:
-``CONVERGED`` (0), ``MAX_STEPS``, ``KEPT_INPUT``, ``INVALID_INPUT``."""
+__all__ = ["Refined", "refine"]
 
 
 @jax.tree_util.register_dataclass

@@ -20,7 +20,6 @@ from ._types import Angles, Array, ArrayLike, Circles, Int, Scalar
 
 __all__ = [
     "Config",
-    "Status",
     "as_config",
     "vertex_distance",
     "gamma_distance",

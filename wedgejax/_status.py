@@ -23,7 +23,9 @@ class Status(enum.IntEnum):
     """Failure codes shared by the planner, the retraction, refine and the analyzer.
 
     ``OK`` (0) means valid. The input codes 1–5 describe a configuration (checked in this
-    order, the first failing check wins); 6–8 are outcomes of :func:`~wedgejax.refine`.
+    order, the first failing check wins); 6–8 are outcomes of :func:`~wedgejax.refine`; 9
+    marks a pair of k-robot configurations on one circle whose cyclic orders differ (no path
+    joins them).
     Members are ints, so they compare with code arrays directly (``plan.status == Status.OK``).
     """
 
@@ -36,6 +38,7 @@ class Status(enum.IntEnum):
     MAX_STEPS = 6
     KEPT_INPUT = 7
     INVALID_INPUT = 8
+    CYCLIC_ORDER = 9
     CONVERGED = 0                       # refine: the alias of OK (the objective stopped falling)
 
     @property
@@ -49,13 +52,15 @@ _MESSAGES = {
     Status.NAN: "angle is NaN or infinite",
     Status.ANGLE_RANGE: "angle outside [0, 1) (angles are fractions of a turn)",
     Status.CIRCLE_RANGE: "circle index out of range",
-    Status.COLLISION: "collision: both robots at the same point",
+    Status.COLLISION: "collision: two robots at the same point",
     Status.DTYPE: "circles must have an integer dtype and angles a float dtype",
     Status.MAX_STEPS: "refine stopped at max_steps",
     Status.KEPT_INPUT: "refine found no shorter collision-free path; the input is returned",
     Status.INVALID_INPUT: "refine input invalid (NaN, out of range, colliding, or a robot's "
                           "geodesic between two samples ambiguous: 1/2 long); the input is "
                           "returned",
+    Status.CYCLIC_ORDER: "the robots' cyclic orders on the circle differ (different path "
+                         "components of the configuration space: no collision-free path)",
 }
 
 Status.MESSAGES = {int(k): v for k, v in _MESSAGES.items()}  # type: ignore[attr-defined]

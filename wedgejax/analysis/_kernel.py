@@ -28,7 +28,8 @@ import numpy as np
 
 from .._jit import jit
 from .._planner import domain
-from .._space import Config, Status, config_distance, status, vertex_distance
+from .._space import Config, config_distance, status, vertex_distance
+from .._status import Status
 from .._types import Array, Bool, Float, Int
 from ._directions import Directions, make_directions, twins
 from ._moves import endpoint_kind, move, restrict

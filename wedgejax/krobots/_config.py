@@ -14,7 +14,8 @@ import jax
 import jax.numpy as jnp
 import numpy as np
 
-from .._space import Config, Status, gamma_distance
+from .._space import Config, gamma_distance
+from .._status import Status
 from .._types import Array, Int
 
 __all__ = ["LETTERS", "parse_k", "format_k", "status_k", "validate_k", "CYCLIC_ORDER",
@@ -23,14 +24,12 @@ __all__ = ["LETTERS", "parse_k", "format_k", "status_k", "validate_k", "CYCLIC_O
 LETTERS = string.ascii_uppercase
 """Robot letters: robot ``i`` is ``LETTERS[i]`` (at most 26 robots in text)."""
 
-CYCLIC_ORDER = 5
+CYCLIC_ORDER = Status.CYCLIC_ORDER
 """Status of a pair on one circle (n = 1) whose cyclic orders of the robots differ: the two
 configurations lie in different path components of Conf_k(S¹), so no path joins them."""
 
-MESSAGES = {**Status.MESSAGES,
-            Status.COLLISION: "collision: two robots at the same point",
-            CYCLIC_ORDER: "the robots' cyclic orders on the circle differ (different path "
-                          "components of the configuration space: no collision-free path)"}
+MESSAGES = Status.MESSAGES
+"""The message of every :class:`~wedgejax.Status` code."""
 
 _ITEM = re.compile(r"\s*([A-Z])\s*=\s*(\d+)\s*:\s*([^,\s]+)\s*")
 

@@ -6,7 +6,7 @@ import numpy as np
 
 from .._explain import DOMAIN_NAMES, describe_point
 from .._planner import STEP_NAMES
-from .._space import Status
+from .._status import Status
 from ._config import LETTERS, MESSAGES
 from ._graph import graph
 

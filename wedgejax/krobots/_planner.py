@@ -35,7 +35,8 @@ import numpy as np
 
 from .._jit import is_concrete
 from .._planner import FINAL, FIRST, MAIN, PRELIMINARY, THIRD, _times
-from .._space import Config, Status, safe_divide
+from .._space import Config, safe_divide
+from .._status import Status
 from .._types import Array, Bool, Float, Int
 from ._circle import arc_segments
 from ._config import CYCLIC_ORDER, check_container, raise_invalid, status_k, validate_k

@@ -1,6 +1,6 @@
 site_name: wedgejax
 site_description: >-
-  Collision-free motion planning for two robots on a wedge of circles, in JAX: the TC-optimal
+  Collision-free motion planning for robots on a wedge of circles, in JAX: the TC-optimal
   planner, its continuity analyzer, the figures and a differentiable component.
 docs_dir: docs
 site_dir: site
@@ -32,9 +32,12 @@ nav:
   - Getting started: getting-started.md
   - The model: model.md
   - Any number of circles: any-n.md
+  - Any number of robots: krobots.md
+  - Inputs and errors: inputs.md
   - The analyzer: analyzer.md
   - Differentiable planning: differentiable.md
   - Benchmarks: benchmarks.md
+  - Running on a cluster: cluster.md
   - Command line: cli.md
   - Examples: examples.md
   - Figures: figures.md

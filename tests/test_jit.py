@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from wedgejax import _jit
-from wedgejax._planner import _plan_jit, _plan_paths_jit, sample
+from wedgejax._planner import _plan_jit, _plan_paths_jit, _sample_jit
 from wedgejax._space import Config
 
 
@@ -51,8 +51,8 @@ def test_options_leave_paths_bitwise_equal(num_samples: int) -> None:
     np.testing.assert_array_equal(np.asarray(tuned.circle), np.asarray(plain.circle))
     np.testing.assert_array_equal(np.asarray(tuned.angle), np.asarray(plain.angle))
     p = _plan_jit(start, goal, n_circles=3, route="zigzag")
-    np.testing.assert_array_equal(np.asarray(sample(p, num_samples).angle),
-                                  np.asarray(sample.plain(p, num_samples).angle))
+    np.testing.assert_array_equal(np.asarray(_sample_jit(p, num_samples=num_samples).angle),
+                                  np.asarray(_sample_jit.plain(p, num_samples=num_samples).angle))
 
 
 def test_traced_calls_run_as_plain_jit() -> None:

@@ -232,7 +232,8 @@ def test_float32_and_float64_agree(x64):
     p64 = wj.plan_paths(wj.Config(start.circle, start.angle.astype(jnp.float64)),
                         wj.Config(goal.circle, goal.angle.astype(jnp.float64)), K)
     assert p32.angle.dtype == jnp.float32 and p64.angle.dtype == jnp.float64
-    assert float(wj.config_distance(p32, p64).max()) < 1e-5
+    p32_as_64 = wj.Config(p32.circle, p32.angle.astype(jnp.float64))
+    assert float(wj.config_distance(p32_as_64, p64).max()) < 1e-5
 
 
 def test_second_call_does_not_recompile(caplog):

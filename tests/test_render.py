@@ -279,7 +279,7 @@ def _slice(resolution: int = 8, extra=(), missed=(), node: bool = False):
         predicted=predicted, domain=predicted.astype(int) + int(node),
         kind=np.zeros((size, 2), int), valid=valid, directions=np.full((size, 2), 12),
         perturbed=np.tile([True, False], (size, 1)), restricted=np.zeros(size, bool),
-        deltas=DELTAS)
+        measured=np.ones((size, len(DELTAS)), bool), deltas=DELTAS)
 
 
 def _summary(result) -> dict:

@@ -39,7 +39,7 @@ from ._jit import is_concrete, jit
 from ._network import CROSS, DIAGONAL, NODE, ROUTES, classify, network, route_moves
 from ._retract import retract_unchecked as retract
 from ._retract import same_circle
-from ._space import Config, as_config, as_float, safe_divide, status, validate
+from ._space import Config, as_config, as_float, common_float, safe_divide, status, validate
 from ._status import Status, error_if, raise_on_failure
 from ._types import Array, Bool, Float, Int
 
@@ -142,7 +142,7 @@ def _prepare(start, goal, n_circles, route, check):
     else:
         start, goal = as_config(start, "start"), as_config(goal, "goal")
     batch = jnp.broadcast_shapes(start.shape, goal.shape)
-    dtype = jnp.result_type(start.angle.dtype, goal.angle.dtype)
+    dtype = common_float(start.angle.dtype, goal.angle.dtype)
 
     def bcast(c: Config) -> Config:
         return Config(jnp.broadcast_to(c.circle, (*batch, 2)),

@@ -55,7 +55,7 @@ import numpy as np
 import optax
 
 from ._differentiable import travelled_length
-from ._geometry import _piece_clearance, _signed_parts, is_regular, lift, path_clearance
+from ._geometry import Lift, _piece_clearance, _signed_parts, is_regular, lift, path_clearance
 from ._space import Config, as_config, status
 from ._status import Status
 from ._types import Array, Float, Int
@@ -118,14 +118,12 @@ def _sine_basis(num: int, dtype) -> Array:
     return jnp.asarray(basis, dtype)
 
 
-def _refine_one(paths: Config, max_steps: int, learning_rate, smoothing, margin, tol,
-                patience: int, n_circles: int) -> Refined:
-    """Refine one sample list ``(K, 2)`` (vmapped by :func:`refine`)."""
-    lf0 = lift(paths)
-    num = paths.angle.shape[-2]
-    basis = _sine_basis(num, paths.angle.dtype)
-    clear0 = _piece_clearance(lf0)
-    floor = jnp.minimum(margin, 0.5 * clear0)       # every piece keeps clearance above this
+def _objective(lf0: Lift, smoothing):
+    """The refined objective of the lifted samples u: smoothed length + ``smoothing`` · energy.
+
+    Returns ``(value, (length, longest move))`` for :func:`jax.value_and_grad` with ``has_aux``.
+    """
+    num = lf0.u.shape[0]
 
     def objective(u):
         q0, q1 = _signed_parts(lf0._replace(u=u))
@@ -136,6 +134,18 @@ def _refine_one(paths: Config, max_steps: int, learning_rate, smoothing, margin,
         energy = (num - 1) * jnp.sum(ell**2)
         return smooth + smoothing * energy, (jnp.sum(ell), jnp.max(jnp.maximum(p0, p1), -1))
 
+    return objective
+
+
+def _refine_one(paths: Config, max_steps: int, learning_rate, smoothing, margin, tol,
+                patience: int, n_circles: int) -> Refined:
+    """Refine one sample list ``(K, 2)`` (vmapped by :func:`refine`)."""
+    lf0 = lift(paths)
+    num = paths.angle.shape[-2]
+    basis = _sine_basis(num, paths.angle.dtype)
+    clear0 = _piece_clearance(lf0)
+    floor = jnp.minimum(margin, 0.5 * clear0)       # every piece keeps clearance above this
+    objective = _objective(lf0, smoothing)
     valid = (jnp.all(status(paths, n_circles) == Status.OK) & jnp.all(clear0 > 0)
              & is_regular(paths))
     warmup = max(1, min(_WARMUP, max_steps // 4))
@@ -145,8 +155,9 @@ def _refine_one(paths: Config, max_steps: int, learning_rate, smoothing, margin,
     # Shorter means by more than the rounding of a length summed over the pieces.
     shorter = len0 - num * jnp.finfo(paths.angle.dtype).eps * len0
     inf = jnp.asarray(jnp.inf, obj0.dtype)
-    state = _State(lf0.u, opt.init(lf0.u[1:-1]), lf0.u, inf, obj0, jnp.asarray(False),
-                   jnp.asarray(0))
+    with jax.numpy_dtype_promotion("standard"):     # optax mixes int step counts and floats
+        opt_state = opt.init(lf0.u[1:-1])
+    state = _State(lf0.u, opt_state, lf0.u, inf, obj0, jnp.asarray(False), jnp.asarray(0))
 
     def cond(s: _State):
         return valid & (s.step < max_steps) & ~s.converged
@@ -159,7 +170,8 @@ def _refine_one(paths: Config, max_steps: int, learning_rate, smoothing, margin,
         check = (s.step >= warmup) & ((s.step - warmup) % patience == 0)
         stalled = check & (s.step > warmup) & (obj > s.window_obj - tol * jnp.abs(s.window_obj))
         # Adam on the sine coefficients; the step, mapped back, is clipped sample by sample.
-        coeff_step, opt_state = opt.update(basis @ grad[1:-1], s.opt)
+        with jax.numpy_dtype_promotion("standard"):
+            coeff_step, opt_state = opt.update(basis @ grad[1:-1], s.opt)
         room = jnp.minimum(_piece_clearance(lf0._replace(u=s.u)) - floor, 0.5 - longest)
         cap = 0.45 * jnp.maximum(jnp.minimum(room[:-1], room[1:]), 0.0)[:, None]
         u = s.u.at[1:-1].add(jnp.clip(basis @ coeff_step, -cap, cap))
@@ -168,6 +180,11 @@ def _refine_one(paths: Config, max_steps: int, learning_rate, smoothing, margin,
                       stalled, s.step + 1)
 
     state = jax.lax.while_loop(cond, body, state)
+    return _outcome(paths, state, objective, valid, shorter, clear0)
+
+
+def _outcome(paths: Config, state: _State, objective, valid, shorter, clear0) -> Refined:
+    """The best iterate of a refinement, accepted only if shorter, collision-free and regular."""
     obj, (length, _) = objective(state.u)               # the last iterate is a candidate too
     better = (length < shorter) & (obj < state.best_obj)
     best_u = jnp.where(better, state.u, state.best_u)

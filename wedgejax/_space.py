@@ -267,6 +267,16 @@ def as_float(x: Any, name: str, dtype: Any) -> Array:
     return jnp.asarray(arr, dtype)
 
 
+def common_float(*dtypes) -> np.dtype:
+    """The float dtype that holds every one of ``dtypes`` exactly (NumPy's promotion of floats),
+    as JAX would store it (float64 only with x64 enabled).
+
+    Explicit on purpose: mixing a float32 start with a float64 goal is a decision of the caller
+    that the library makes visible, not an implicit promotion inside a kernel.
+    """
+    return jax.dtypes.canonicalize_dtype(np.result_type(*(np.dtype(d) for d in dtypes)))
+
+
 def safe_divide(num, den, default: float = 0.0):
     """``num / den`` where ``den ≠ 0``, else ``default``; the double-where keeps the gradient
     finite (0) on the excluded branch."""

@@ -35,7 +35,7 @@ import numpy as np
 
 from .._jit import is_concrete
 from .._planner import FINAL, FIRST, MAIN, PRELIMINARY, THIRD, _times
-from .._space import Config, safe_divide
+from .._space import Config, common_float, safe_divide
 from .._status import Status
 from .._types import Array, Bool, Float, Int
 from ._circle import arc_segments
@@ -194,7 +194,7 @@ def _prepare(start, goal, n_circles, check):
         validate_k(start, n_circles, "start")
         validate_k(goal, n_circles, "goal")
     batch = jnp.broadcast_shapes(start.shape, goal.shape)
-    dtype = jnp.result_type(start.angle.dtype, goal.angle.dtype)
+    dtype = common_float(start.angle.dtype, goal.angle.dtype)
 
     def bcast(c: Config) -> Config:
         return Config(jnp.broadcast_to(jnp.asarray(c.circle, jnp.int32), (*batch, k)),

@@ -1,19 +1,32 @@
-"""Array shape annotations used across wedgejax (documentation only, not checked at runtime).
+"""Array shape annotations used across wedgejax (jaxtyping; checked at run time in the tests).
 
-Conventions: the last axis of size 2 is the robot axis (index 0 = robot A, 1 = robot B);
-``S`` is the number of segments of a plan, ``K`` the number of samples along a path.
+Conventions: the last axis of a configuration is the robot axis of size ``k`` (``k = 2`` for the
+paper's planner: index 0 = robot A, 1 = robot B); ``S`` is the number of segments of a plan,
+``K`` the number of samples along a path. A :class:`~wedgejax.Config` may hold JAX or NumPy
+arrays (the analyzer keeps its results on the host).
 """
 
 from __future__ import annotations
 
-from jaxtyping import Array, ArrayLike, Bool, Float, Int
+from collections.abc import Sequence
+from typing import Any
 
-__all__ = ["Array", "ArrayLike", "Bool", "Float", "Int", "Angles", "Circles", "Scalar"]
+import numpy as np
+from jaxtyping import Array, Bool, Float, Int
+from jaxtyping import ArrayLike as _ArrayLike
 
-Angles = Float[Array, "*batch 2"]
-"""Angles θ ∈ [0, 1) of robots A and B (fraction of a turn, counterclockwise)."""
+__all__ = ["Array", "ArrayLike", "Bool", "Float", "Int", "Angles", "Circles", "Scalar", "Host"]
 
-Circles = Int[Array, "*batch 2"]
-"""Circle indices 0 … n-1 of robots A and B (irrelevant for a robot at the vertex)."""
+ArrayLike = _ArrayLike | Sequence[Any]
+"""Anything :func:`jax.numpy.asarray` takes: arrays, scalars and (nested) lists or tuples."""
+
+Host = Array | np.ndarray
+"""A JAX array or a NumPy array."""
+
+Angles = Float[Host, "*batch k"]
+"""Angles θ ∈ [0, 1) of the k robots (fraction of a turn, counterclockwise)."""
+
+Circles = Int[Host, "*batch k"]
+"""Circle indices 0 … n-1 of the k robots (irrelevant for a robot at the vertex)."""
 
 Scalar = Float[Array, "*batch"]

@@ -67,10 +67,10 @@ class Config:
         """Build a Config from array-likes, refusing wrong dtypes instead of casting them.
 
         Args:
-            circle: integers ``(*batch, 2)`` (Python ints or an integer array of any width).
+            circle: integers ``(*batch, k)`` (Python ints or an integer array of any width).
                 Values are range-checked before the conversion to int32, so that 2**32 stays
                 out of range instead of wrapping to circle 0.
-            angle: floats ``(*batch, 2)``, fractions of a turn (Python numbers or a float
+            angle: floats ``(*batch, k)``, fractions of a turn (Python numbers or a float
                 array; float16/bfloat16 are promoted).
             dtype: float dtype of the angles, at least 32 bits (default: JAX's default float).
 
@@ -80,7 +80,8 @@ class Config:
         Raises:
             TypeError: a float, bool or object circle array, an integer, bool or complex angle
                 array, or a ``dtype`` that is not a float of at least 32 bits.
-            ValueError: shapes that are not both ``(*batch, 2)``.
+            ValueError: shapes that are not both ``(*batch, k)`` with k ≥ 1 (the two-robot
+                functions then require k = 2).
         """
         if dtype is not None and (not jnp.issubdtype(dtype, jnp.floating)
                                   or np.dtype(dtype).itemsize < 4):
@@ -89,7 +90,7 @@ class Config:
         angle = _as_array(angle, python_float=True)
         if jnp.issubdtype(angle.dtype, jnp.floating):
             angle = angle.astype(dtype)
-        return as_config(cls(_as_array(circle), angle), "cfg")
+        return as_config(cls(_as_array(circle), angle), "cfg", robots=None)
 
     @classmethod
     def parse(cls, text: str, n_circles: int | None = None) -> Config:
@@ -191,7 +192,7 @@ def _dtype_error(name: str, field: str, dtype) -> TypeError:
     return TypeError(f"{name}.angle must have a float dtype (fractions of a turn), got {dtype}")
 
 
-def as_config(cfg: Any, name: str = "cfg") -> Config:
+def as_config(cfg: Any, name: str = "cfg", robots: int | None = 2) -> Config:
     """The one check of a Config argument: container, shapes and dtypes, no value checks.
 
     Circles of any integer dtype become int32 with their values clipped to [−1, 2³¹ − 1]
@@ -202,21 +203,23 @@ def as_config(cfg: Any, name: str = "cfg") -> Config:
     Args:
         cfg: the argument to check.
         name: its name in messages.
+        robots: the number of robots the caller takes (the last axis), or None for any k ≥ 1.
 
     Returns:
         A Config with int32 circles and float angles, same shapes.
 
     Raises:
         TypeError: ``cfg`` is not a Config, or (eagerly) has a wrong dtype.
-        ValueError: circle and angle shapes are not both ``(*batch, 2)``.
+        ValueError: circle and angle shapes are not both ``(*batch, robots)``.
     """
     if not isinstance(cfg, Config):
         raise TypeError(f"{name} must be a wedgejax.Config, got {type(cfg).__name__}")
     circle, angle = _as_array(cfg.circle), _as_array(cfg.angle)
-    if np.ndim(angle) < 1 or np.shape(angle)[-1] != 2 or np.shape(circle) != np.shape(angle):
-        raise ValueError(
-            f"{name}.circle and {name}.angle must both have shape (..., 2) (robots A, B), "
-            f"got {np.shape(circle)} and {np.shape(angle)}")
+    k = np.shape(angle)[-1] if np.ndim(angle) else 0
+    if k < 1 or (robots is not None and k != robots) or np.shape(circle) != np.shape(angle):
+        want = "(..., 2) (robots A, B)" if robots == 2 else f"(..., {robots or 'k'})"
+        raise ValueError(f"{name}.circle and {name}.angle must both have shape {want}, "
+                         f"got {np.shape(circle)} and {np.shape(angle)}")
     circle_ok = jnp.issubdtype(circle.dtype, jnp.integer)
     angle_ok = jnp.issubdtype(angle.dtype, jnp.floating)
     if not (circle_ok and angle_ok):

@@ -54,7 +54,7 @@ def _coordinate(edge, s, n_robots):
     slot[cycle] = np.arange(cycle.shape[1])[None, :]
     p = jnp.asarray(slot)[edge]
     at_w = jnp.asarray(position)[jnp.asarray(g.edge_vertices)[edge, 0]] == p
-    return jnp.mod(p + jnp.where(at_w, s, 1.0 - s), 2 * n_robots)
+    return jnp.mod(p.astype(s.dtype) + jnp.where(at_w, s, 1.0 - s), 2 * n_robots)
 
 
 def arc_segments(edge_i, s_i, edge_f, s_f, component, n_robots: int, dtype):

@@ -59,7 +59,7 @@ def normalized_distance(cfg: Config, n_circles: int) -> Float[Array, "*batch k"]
     on = (cfg.circle[..., None, :] == jnp.arange(n_circles)[:, None]) & off[..., None, :]
     counts = jnp.sum(on, axis=-1)                                      # (*b, n)
     m = jnp.take_along_axis(counts, jnp.clip(cfg.circle, 0, n_circles - 1), axis=-1)
-    return jnp.where(off, (m + 1) * vertex_distance(cfg.angle), 0.0)
+    return jnp.where(off, (m + 1).astype(cfg.angle.dtype) * vertex_distance(cfg.angle), 0.0)
 
 
 def locate(cfg: Config, n_circles: int) -> tuple[Int[Array, "*batch"], Float[Array, "*batch"]]:

@@ -1,4 +1,4 @@
-"""Benchmark of the planner (issue 2): wedgejax next to plain NumPy and a pure-Python loop.
+"""Benchmark of the planner: wedgejax next to plain NumPy and a pure-Python loop.
 
     python experiments/bench_planner.py [--sizes 10000 100000 1000000] [--num-samples 129]
                                         [--python-pairs 1000] [--chunk 16384]

@@ -1,4 +1,4 @@
-"""Lengths of planned and refined paths against the shortest collision-free path (issue 5).
+"""Lengths of planned and refined paths against the shortest collision-free path.
 
 For random valid pairs (P_i, P_f) on the wedge of 3 circles (deterministic seed) it measures the
 travelled length |Δθ_A| + |Δθ_B| of

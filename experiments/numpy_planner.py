@@ -1,4 +1,4 @@
-"""The planner of SPEC s.4 as plain vectorized NumPy: a reference and a benchmark baseline.
+"""The two-robot planner (docs/model.md) as plain vectorized NumPy: a reference and a benchmark baseline.
 
 Same algorithm and conventions as :func:`wedgejax.plan_paths` (retract, first step, route,
 reverse; samples at t = k/(K − 1) by travelled length), written the way one would in NumPy:
@@ -36,7 +36,7 @@ def _status(circle: np.ndarray, angle: np.ndarray, n: int) -> np.ndarray:
 
 
 def _retract(circle: np.ndarray, angle: np.ndarray):
-    """r(P) = H_1(P) (SPEC s.2) and the same-circle flag."""
+    """r(P) = H_1(P) and the same-circle flag."""
     ta, tb = angle[:, 0], angle[:, 1]
     same = (circle[:, 0] == circle[:, 1]) & (ta > 0) & (tb > 0)
     below = ta < tb
@@ -59,7 +59,7 @@ def _retract(circle: np.ndarray, angle: np.ndarray):
 
 
 def _classify(circle: np.ndarray, r: np.ndarray, same: np.ndarray, n: int):
-    """(node CN(P), end of the first step r(P) → CN(P)) (SPEC s.4 step 2)."""
+    """(node CN(P), end of the first step r(P) → CN(P)) (the first step of the planner)."""
     ca, cb = circle[:, 0], circle[:, 1]
     ta, tb = r[:, 0], r[:, 1]
     a_v, b_v, a_p, b_p = ta == 0, tb == 0, ta == 0.5, tb == 0.5

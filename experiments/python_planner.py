@@ -1,4 +1,4 @@
-"""The planner of SPEC s.4 as a pure-Python loop over pairs: a reference and a baseline.
+"""The two-robot planner (docs/model.md) as a pure-Python loop over pairs: a reference and a baseline.
 
 One pair at a time, scalar Python arithmetic (floats are IEEE doubles), no NumPy inside the
 loop: retract, classify, route, segments, then the samples at t = k/(K − 1) by travelled
@@ -46,7 +46,7 @@ def _below_one(x: float) -> float:
 
 
 def _retract(c: tuple[int, int], a: tuple[float, float]):
-    """r(P) = H_1(P) (SPEC s.2) and whether P has both robots on one circle, off v."""
+    """r(P) = H_1(P) and whether P has both robots on one circle, off v."""
     ta, tb = a
     same = c[0] == c[1] and ta > 0 and tb > 0
     if same:
@@ -71,7 +71,7 @@ def _retract(c: tuple[int, int], a: tuple[float, float]):
 
 
 def _classify(c: tuple[int, int], r: tuple[float, float], same: bool, n: int):
-    """(node CN(P), end of the first step r(P) → CN(P)) (SPEC s.4 step 2)."""
+    """(node CN(P), end of the first step r(P) → CN(P)) (the first step of the planner)."""
     ca, cb = c
     ta, tb = r
     if same:

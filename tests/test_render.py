@@ -3,6 +3,7 @@ counts the figures show are computed from N, the zigzag circle and the sample pl
 
 from __future__ import annotations
 
+import json
 import re
 import subprocess
 import sys
@@ -23,30 +24,21 @@ from wedgejax.render._render import render_figures
 from wedgejax.render._scene import sample_case
 
 ROOT = Path(__file__).resolve().parents[1]
-SHARED = ROOT.parent / "shared"
+FIGURE_LIST = json.loads((ROOT / "tests" / "data" / "figures.json").read_text(encoding="utf-8"))
 NET = network(3)
 
 
-# -- the registry against FIGURES.md and the paper -------------------------------------------------
+# -- the registry against the paper's figure list (tests/data/figures.json) ----------------------
 
 def _figures_md_rows() -> list[tuple[list[int], str]]:
-    path = SHARED / "FIGURES.md"
-    if not path.exists():
-        pytest.skip(f"{path} not found")
-    rows = []
-    for line in path.read_text(encoding="utf-8").splitlines():
-        match = re.match(r"\|\s*(\d+)(?:-(\d+))?\s*\|\s*([^|]*?)\s*\|", line)
-        if match:
-            lo, hi = int(match[1]), int(match[2] or match[1])
-            rows.append((list(range(lo, hi + 1)), match[3]))
-    return rows
+    return [(row["numbers"], row["caption"]) for row in FIGURE_LIST["rows"]]
 
 
 def _stems(text: str) -> set[str]:
     return {w.lower().rstrip("s") for w in re.findall(r"[A-Za-z]{4,}", text)}
 
 
-def test_registry_covers_figures_md():
+def test_registry_covers_the_figure_list():
     rows = _figures_md_rows()
     numbers = [k for ks, _ in rows for k in ks]
     assert numbers == list(range(1, 42))
@@ -62,18 +54,7 @@ def test_registry_covers_figures_md():
 
 
 def _paper_captions() -> list[str]:
-    papers = sorted((SHARED / "paper").glob("*.txt")) if (SHARED / "paper").exists() else []
-    if not papers:
-        pytest.skip("the paper's text is not beside the clone")
-    text = papers[0].read_text(encoding="utf-8")
-    captions = []
-    for match in re.finditer(r"\\caption\{", text):
-        depth, k = 1, match.end()
-        while depth:
-            depth += {"{": 1, "}": -1}.get(text[k], 0)
-            k += 1
-        captions.append(" ".join(text[match.end(): k - 1].split()))
-    return captions
+    return list(FIGURE_LIST["paper_captions"])
 
 
 def test_registry_tex_is_the_papers_caption():

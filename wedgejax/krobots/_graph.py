@@ -25,6 +25,7 @@ import functools
 import itertools
 import math
 
+import jax
 import numpy as np
 
 __all__ = ["Graph", "graph", "vertex_index", "count_vertices", "count_edges",
@@ -155,13 +156,18 @@ def vertex_index(circle, angle, removed, n_circles: int, xp=np):
     fact, binom = xp.asarray(fact), xp.asarray(binom)
     if xp is not np:
         fact, binom = fact.astype(xp.int32), binom.astype(xp.int32)
-    active = np.arange(k) != removed[..., None]
-    rank_perm, rank_comp = _rank(circle, angle, active, n, xp, fact, binom)
-    num_empty = math.factorial(k) * math.comb(k + n - 1, n - 1)
-    block = math.comb(k + n - 2, n - 1)
-    empty_id = rank_perm * math.comb(k + n - 1, n - 1) + rank_comp
-    v_id = num_empty + removed * (math.factorial(k - 1) * block) + rank_perm * block + rank_comp
-    return xp.where(removed < 0, empty_id, v_id)
+    # Integer ranks only: index tables (int64 in NumPy) meet int32 circles; promoting integers
+    # to the wider one is exact, so this one computation allows it under strict promotion.
+    with jax.numpy_dtype_promotion("standard"):
+        active = np.arange(k) != removed[..., None]
+        rank_perm, rank_comp = _rank(circle, angle, active, n, xp, fact, binom)
+        num_empty = math.factorial(k) * math.comb(k + n - 1, n - 1)
+        block = math.comb(k + n - 2, n - 1)
+        empty_id = rank_perm * math.comb(k + n - 1, n - 1) + rank_comp
+        v_id = (num_empty + removed * (math.factorial(k - 1) * block) + rank_perm * block
+                + rank_comp)
+        ids = xp.where(removed < 0, empty_id, v_id)
+    return ids if xp is np else ids.astype(xp.int32)
 
 
 def _types(labels: tuple[int, ...], n: int, k: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

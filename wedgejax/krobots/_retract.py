@@ -56,7 +56,7 @@ def normalized_distance(cfg: Config, n_circles: int) -> Float[Array, "*batch k"]
         float ``(*batch, k)``, 0 for a robot at v.
     """
     off = cfg.angle > 0
-    on = (cfg.circle[..., None, :] == jnp.arange(n_circles)[:, None]) & off[..., None, :]
+    on = (cfg.circle[..., None, :] == jnp.arange(n_circles, dtype=cfg.circle.dtype)[:, None]) & off[..., None, :]
     counts = jnp.sum(on, axis=-1)                                      # (*b, n)
     m = jnp.take_along_axis(counts, jnp.clip(cfg.circle, 0, n_circles - 1), axis=-1)
     return jnp.where(off, (m + 1).astype(cfg.angle.dtype) * vertex_distance(cfg.angle), 0.0)
@@ -78,7 +78,7 @@ def locate(cfg: Config, n_circles: int) -> tuple[Int[Array, "*batch"], Float[Arr
     d = normalized_distance(cfg, n_circles)
     star = jnp.argmin(d, axis=-1).astype(jnp.int32)
     d1 = jnp.take_along_axis(d, star[..., None], -1)[..., 0]
-    is_star = jnp.arange(k) == star[..., None]
+    is_star = jnp.arange(k, dtype=star.dtype) == star[..., None]
     d2 = jnp.min(jnp.where(is_star, jnp.inf, d), axis=-1)
     s = jnp.minimum(1.0, jnp.maximum(d1, safe_divide(d1, d2, default=0.0)))
     circle_star = jnp.take_along_axis(cfg.circle, star[..., None], -1)

@@ -8,6 +8,7 @@ import os
 import re
 import sys
 from pathlib import Path
+from typing import Any, cast
 
 __all__ = ["main", "build_parser"]
 
@@ -36,7 +37,7 @@ class _Parser(argparse.ArgumentParser):
 class _Formatter(argparse.ArgumentDefaultsHelpFormatter, argparse.RawDescriptionHelpFormatter):
     """Defaults shown for every option that has one; descriptions kept as written."""
 
-    def _get_help_string(self, action: argparse.Action) -> str:
+    def _get_help_string(self, action: argparse.Action) -> str | None:
         if action.required or action.default is None or action.help is None:
             return action.help or ""
         return super()._get_help_string(action)
@@ -155,7 +156,7 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--version", action="version", version=f"wedgejax {_version()}")
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser,
                                 metavar="{plan,analyze,figures}")
-    common = {"formatter_class": _Formatter, "allow_abbrev": False}
+    common: dict[str, Any] = {"formatter_class": _Formatter, "allow_abbrev": False}
     p = sub.add_parser("plan", help="plan one motion and print its steps", **common,
                        description="Plan one collision-free motion and print its steps.\n\n"
                        + DESCRIPTION.split("\n\n", 1)[1])
@@ -184,7 +185,9 @@ def build_parser() -> argparse.ArgumentParser:
 
 def _unknown_options(parser: argparse.ArgumentParser, argv: list[str]) -> None:
     """Name a misspelled option (``--strat``) before argparse reports a missing one."""
-    sub = parser._subparsers._group_actions[0].choices if parser._subparsers else {}
+    sub: dict[str, argparse.ArgumentParser] = (
+        cast(dict[str, argparse.ArgumentParser], parser._subparsers._group_actions[0].choices)
+        if parser._subparsers else {})
     command = next((a for a in argv if not a.startswith("-")), None)
     target = sub.get(command, parser) if command else parser
     known = {s for action in target._actions for s in action.option_strings}

@@ -26,7 +26,7 @@ from typing import NamedTuple
 import jax.numpy as jnp
 
 from ._space import Config, safe_divide
-from ._types import Array, Float
+from ._types import Array, Float, Host
 
 __all__ = ["Lift", "lift", "path_clearance", "is_regular"]
 
@@ -39,12 +39,12 @@ class Lift(NamedTuple):
     """
 
     u: Array
-    circle: Array
+    circle: Host
     via: Array
     switch: Array
 
 
-def _wrap(x: Array) -> Array:
+def _wrap(x: Host) -> Host:
     """x − round(x) ∈ [−½, ½]: signed distance from x to the nearest integer."""
     return x - jnp.round(x)
 

@@ -243,6 +243,7 @@ def _search(g: Grid, links: _Links, i: int, want_path: bool, upper: float = np.i
         return best, None
     chain = []
     if want_path:
+        assert pred is not None
         node = int(links.dst[i][k])
         while node != source:
             chain.append(node)

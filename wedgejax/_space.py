@@ -16,7 +16,7 @@ import jax.numpy as jnp
 import numpy as np
 
 from ._status import Status
-from ._types import Angles, Array, ArrayLike, Circles, Int, Scalar
+from ._types import Angles, Array, ArrayLike, Circles, Float, Host, Int, Scalar
 
 __all__ = [
     "Config",
@@ -86,10 +86,10 @@ class Config:
                                   or np.dtype(dtype).itemsize < 4):
             raise TypeError(f"dtype must be a float dtype of at least 32 bits, got {dtype}")
         dtype = jnp.result_type(float) if dtype is None else dtype
-        angle = _as_array(angle, python_float=True)
-        if jnp.issubdtype(angle.dtype, jnp.floating):
-            angle = angle.astype(dtype)
-        return as_config(cls(_as_array(circle), angle), "cfg")
+        angles = _as_array(angle, python_float=True)
+        if jnp.issubdtype(angles.dtype, jnp.floating):
+            angles = angles.astype(dtype)
+        return as_config(cls(_as_array(circle), angles), "cfg")
 
     @classmethod
     def parse(cls, text: str, n_circles: int | None = None) -> Config:
@@ -174,8 +174,9 @@ def _text(circle, angle, digits: int = 6) -> str:
     return f"A={int(ca) + 1}:{_number(ta, digits)},B={int(cb) + 1}:{_number(tb, digits)}"
 
 
-def _as_array(x, python_float: bool = False):
-    """A jax/numpy array as it is; anything else through NumPy (Python floats if asked)."""
+def _as_array(x: Any, python_float: bool = False) -> Any:
+    """A jax/numpy array or NumPy scalar as it is; anything else through NumPy (Python floats if
+    asked). Not yet a checked Config field, hence ``Any``."""
     if isinstance(x, jax.Array | np.ndarray | np.generic):
         return x
     arr = np.asarray(x)
@@ -284,7 +285,7 @@ def safe_divide(num, den, default: float = 0.0):
     return jnp.where(ok, num / jnp.where(ok, den, 1.0), default)
 
 
-def vertex_distance(angle: Scalar) -> Scalar:
+def vertex_distance(angle: Float[Host, "*batch"]) -> Scalar:
     """δ(θ) = min(θ, 1 − θ): geodesic distance from a point at angle θ to the vertex v.
 
     Args:
@@ -296,8 +297,8 @@ def vertex_distance(angle: Scalar) -> Scalar:
     return jnp.minimum(angle, 1.0 - angle)
 
 
-def gamma_distance(circle1: Int[Array, "*b"], angle1: Scalar, circle2: Int[Array, "*b"],
-                   angle2: Scalar) -> Scalar:
+def gamma_distance(circle1: Int[Host, "*b"], angle1: Float[Host, "*b"],
+                   circle2: Int[Host, "*b"], angle2: Float[Host, "*b"]) -> Scalar:
     """Geodesic distance on Γ: ``min(|θ−θ'|, 1−|θ−θ'|)`` on one circle, ``δ(θ)+δ(θ')`` otherwise.
 
     The two formulas agree when either point is the vertex, so circle labels at v do not matter.

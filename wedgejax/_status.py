@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import enum
 import functools
+from typing import ClassVar
 
 import jax
 import jax.numpy as jnp
@@ -40,6 +41,7 @@ class Status(enum.IntEnum):
     INVALID_INPUT = 8
     CYCLIC_ORDER = 9
     CONVERGED = 0                       # refine: the alias of OK (the objective stopped falling)
+    MESSAGES: ClassVar[dict[int, str]]  # set below the class: ``{code: message}``
 
     @property
     def message(self) -> str:
@@ -63,7 +65,7 @@ _MESSAGES = {
                          "components of the configuration space: no collision-free path)",
 }
 
-Status.MESSAGES = {int(k): v for k, v in _MESSAGES.items()}  # type: ignore[attr-defined]
+Status.MESSAGES = {int(k): v for k, v in _MESSAGES.items()}
 """``{code: message}`` for every code (also ``Status(code).message``)."""
 
 

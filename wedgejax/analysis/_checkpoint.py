@@ -136,7 +136,7 @@ class RunFolder:
     def write(self, group: str, j: int, result: AnalysisResult) -> None:
         """Write segment ``j`` of ``group`` atomically."""
         os.makedirs(self.path(CHUNKS, group), exist_ok=True)
-        arrays = {k: np.asarray(v) for k, v in vars(result).items() if k not in
+        arrays: dict[str, Any] = {k: np.asarray(v) for k, v in vars(result).items() if k not in
                   ("start", "goal", "deltas")}
         arrays.update(start_circle=result.start.circle, start_angle=result.start.angle,
                       goal_circle=result.goal.circle, goal_angle=result.goal.angle,

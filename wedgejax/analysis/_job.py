@@ -132,8 +132,11 @@ def _groups(resolution: int, pairs: int, targeted: int, n: int, node_slice: bool
     for name, (text, res) in slices.items():
         s, g, _ = _sampling.slice_grid(Config.parse(text), res, n)
         s, g = _host(s), _host(g)
-        groups.append(_Group(name, s.shape[0], "start", False,
-                             lambda lo, hi, s=s, g=g: (s[lo:hi], g[lo:hi])))
+
+        def grid(lo: int, hi: int, s: Config = s, g: Config = g) -> tuple[Config, Config]:
+            return s[lo:hi], g[lo:hi]
+
+        groups.append(_Group(name, s.shape[0], "start", False, grid))
     groups.append(_Group("random", pairs, "both", False, _drawn("random", k_random, n, width)))
     for t, kind in enumerate(_sampling.TARGETS):
         groups.append(_Group(kind, targeted, "both", kind in ("U", "V", "W"),

@@ -163,7 +163,8 @@ def perturb(start: Config, goal: Config, index, key, deltas, explicit: Direction
         _pack, width=width, reserve=layout.reserve))(*jax.tree_util.tree_map(group, (
             fixed_rows(start, ps), fixed_rows(goal, pg), twin_rows(ps), twin_rows(pg),
             fixed_target, twin_target)))
-    flat = jax.tree_util.tree_map(lambda x: x.reshape(-1, 2), (s_rows, g_rows))
+    flat: tuple[Config, Config] = jax.tree_util.tree_map(lambda x: x.reshape(-1, 2),
+                                                         (s_rows, g_rows))
     return Rows(*flat, target, base, needed, ok, kinds)
 
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import functools
 from collections.abc import Callable, Sequence
-from typing import Any
+from typing import Any, cast
 
 import jax
 import jax.numpy as jnp
@@ -137,7 +137,7 @@ def jump(start: Config, goal: Config, delta: float | Sequence[float] = DELTAS,
     scalar = np.ndim(delta) == 0
     explicit = directions if isinstance(directions, Directions) else None
     options = AnalysisOptions(deltas=tuple(np.atleast_1d(delta)), n_circles=n_circles,
-                              directions=0 if explicit is not None else directions,
+                              directions=0 if explicit is not None else cast(int, directions),
                               **changes).replace(adaptive=False)
     _, _, batch = _flat(start, goal)
     r = _measure(start, goal, options, key, paths_fn, explicit=explicit)

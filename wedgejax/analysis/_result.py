@@ -10,7 +10,7 @@ import jax
 import numpy as np
 
 from .._space import Config
-from .._types import Array, Bool, Float, Int
+from .._types import Array, Bool, Float, Host, Int
 from ._options import CROSS_CENTER, DELTAS
 
 __all__ = ["AnalysisResult", "Tally", "summarize"]
@@ -41,16 +41,16 @@ class AnalysisResult:
 
     start: Config
     goal: Config
-    jump: Float[Array, "N nd"]
-    discontinuous: Bool[Array, " N"]
-    predicted: Bool[Array, " N"]
-    domain: Int[Array, " N"]
-    kind: Int[Array, "N 2"]
-    valid: Bool[Array, " N"]
-    directions: Int[Array, "N nd"]
-    perturbed: Bool[Array, "N 2"]
-    restricted: Bool[Array, " N"]
-    measured: Bool[Array, "N nd"]
+    jump: Float[Host, "N nd"]
+    discontinuous: Bool[Host, " N"]
+    predicted: Bool[Host, " N"]
+    domain: Int[Host, " N"]
+    kind: Int[Host, "N 2"]
+    valid: Bool[Host, " N"]
+    directions: Int[Host, "N nd"]
+    perturbed: Bool[Host, "N 2"]
+    restricted: Bool[Host, " N"]
+    measured: Bool[Host, "N nd"]
     deltas: tuple[float, ...] = dataclasses.field(metadata={"static": True}, default=DELTAS)
 
     @property

@@ -29,6 +29,7 @@ import numpy as np
 from jax.sharding import Mesh, NamedSharding, PartitionSpec
 
 from .._space import Config
+from .._types import Array
 from ._directions import Directions, twins
 from ._kernel import Layout, chunk, judge
 from ._options import AnalysisOptions
@@ -94,7 +95,7 @@ class _Kernel:
         reserve = self.reserve.get(planned, self._fitting(width, 0, planned))
         return args, self._run(args, reserve, planned), n, reserve, planned
 
-    def _run(self, args, reserve: int, planned: tuple[int, ...]):
+    def _run(self, args: tuple[Config, Config, Array], reserve: int, planned: tuple[int, ...]):
         layout = Layout(self.groups, reserve, planned)
         return chunk(*args, self.key, self.deltas, self.explicit, self.opts, layout,
                      self.paths_fn)
@@ -180,7 +181,8 @@ def run_chunks(pairs: PairsFn, num: int, options: AnalysisOptions, key, paths_fn
     first = (nd - 1,) if adaptive else tuple(range(nd))
     width = kernel.padded(size)
     todo = range(num_chunks(num, size)) if todo is None else todo
-    parts, pending = [], None
+    parts: list[tuple[Config, Config, np.ndarray, dict[str, np.ndarray]]] = []
+    pending = None
     for i in [*todo, None]:
         if i is not None:
             lo, hi = i * size, min(num, (i + 1) * size)
@@ -192,7 +194,7 @@ def run_chunks(pairs: PairsFn, num: int, options: AnalysisOptions, key, paths_fn
             if update is not None:
                 update(pending[0].shape[0])
         pending = None if i is None else (start, goal, index, handle)
-    start, goal = (_join([p[k] for p in parts]) for k in (0, 1))
+    start, goal = _join([p[0] for p in parts]), _join([p[1] for p in parts])
     index = np.concatenate([p[2] for p in parts])
     out = {k: np.concatenate([p[3][k] for p in parts]) for k in parts[0][3]}
     if adaptive:

@@ -47,7 +47,7 @@ sizes δ ≤ 10⁻³ cannot bring both robots to v (the corner (v, v) is not in 
 
 
 def slice_grid(goal: Config, resolution: int = 256, n_circles: int = 3
-               ) -> tuple[Config, Config, Bool[Array, " N"]]:
+               ) -> tuple[Config, Config, Bool[np.ndarray, " N"]]:
     """The flat picture of X as starts P_i, with the fixed ``goal`` P_f.
 
     Square (i, j) holds θ_A = a/R on circle i (x axis) and θ_B = b/R on circle j (y axis),

@@ -27,7 +27,7 @@ def cycle_tables(n_robots: int) -> tuple[np.ndarray, np.ndarray]:
     each component, ``(C, 2k)``) for the graph of ``n_robots`` robots on one circle."""
     g = graph(1, n_robots)
     component = route_tables(1, n_robots).component
-    incident = [[] for _ in range(g.num_vertices)]
+    incident: list[list[int]] = [[] for _ in range(g.num_vertices)]
     for e, (w, u) in enumerate(g.edge_vertices):
         incident[w].append(e)
         incident[u].append(e)

@@ -17,7 +17,14 @@ from __future__ import annotations
 import math
 from fractions import Fraction
 
-from .._homology import _boundary_chain, _check_int, _closure, _dim, _subdivided_wedge
+from .._homology import (
+    GraphCell,
+    _boundary_chain,
+    _check_int,
+    _closure,
+    _dim,
+    _subdivided_wedge,
+)
 from ._graph import graph
 
 __all__ = ["abrams_cells", "betti_numbers", "graph_betti_numbers", "gal_euler_characteristics",
@@ -47,7 +54,8 @@ def abrams_cells(n_circles: int, n_robots: int, subdivision: int | None = None):
     least = max(3, k + 1)
     m = least if subdivision is None else _check_int("subdivision", subdivision, least)
     vertices, edges = _subdivided_wedge(n, m)
-    pieces = [(c, _closure(c)) for c in [*vertices, *edges]]
+    graph_cells: list[GraphCell] = [*vertices, *edges]
+    pieces = [(c, _closure(c)) for c in graph_cells]
     cells: list[list[tuple]] = [[] for _ in range(k + 1)]
 
     def extend(prefix: tuple, used: set, dim: int) -> None:

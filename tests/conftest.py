@@ -6,6 +6,8 @@
 - A persistent compilation cache (``.pytest_cache/jax``; ``WEDGEJAX_TEST_CACHE=0`` turns it off,
   ``WEDGEJAX_TEST_CACHE=DIR`` moves it) lets a second run of the suite reuse the first run's
   compiled kernels.
+- jaxtyping checks the array shapes and dtypes of the annotated functions of the core modules
+  at run time (beartype, :data:`TYPECHECKED`); ``WEDGEJAX_TYPECHECK=0`` turns it off.
 - Hypothesis profiles: ``default`` (few examples, derandomized) and ``thorough``
   (``HYPOTHESIS_PROFILE=thorough``).
 """
@@ -16,9 +18,24 @@ import os
 import pathlib
 
 import jax
+import jaxtyping
 import numpy as np
 import pytest
 from hypothesis import settings
+
+TYPECHECK = os.environ.get("WEDGEJAX_TYPECHECK", "1") != "0"
+TYPECHECKED = (
+    "wedgejax._space",
+    "wedgejax._retract",
+    "wedgejax._planner",
+    "wedgejax._geometry",
+    "wedgejax._differentiable",
+    "wedgejax._network",
+)
+"""Modules whose annotated functions are shape-checked in the tests (installed before any
+test imports wedgejax)."""
+if TYPECHECK:
+    jaxtyping.install_import_hook(list(TYPECHECKED), "beartype.beartype")
 
 if os.environ.get("WEDGEJAX_X64", "0") == "1":
     jax.config.update("jax_enable_x64", True)

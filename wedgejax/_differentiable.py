@@ -25,7 +25,7 @@ import numpy as np
 
 from ._planner import Plan, plan
 from ._space import Config, gamma_distance
-from ._types import Array, ArrayLike, Float, Scalar
+from ._types import Array, ArrayLike, Float, Scalar, no_type_check
 
 __all__ = ["travelled_length", "plan_length", "time_at_unit_speed", "path_cost", "COSTS"]
 
@@ -63,6 +63,7 @@ def plan_length(p: Plan) -> Scalar:
     return p.length
 
 
+@no_type_check
 def time_at_unit_speed(x: Plan | Config) -> Scalar:
     """Duration at unit top speed: Σ max(|Δθ_A|, |Δθ_B|) over a plan's segments, or over a
     sampled path's pieces (geodesic distances on Γ).

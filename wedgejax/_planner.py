@@ -29,6 +29,7 @@ from __future__ import annotations
 import dataclasses
 import functools
 import itertools
+import typing
 from collections.abc import Iterator
 
 import jax
@@ -41,7 +42,7 @@ from ._retract import retract_unchecked as retract
 from ._retract import same_circle
 from ._space import Config, as_config, as_float, common_float, safe_divide, status, validate
 from ._status import Status, error_if, raise_on_failure
-from ._types import Array, Bool, Float, Int
+from ._types import Array, Bool, Float, Int, no_type_check
 
 __all__ = [
     "Plan", "plan", "sample", "path_at", "plan_paths", "plan_paths_chunked", "default_chunk",
@@ -54,6 +55,9 @@ PRELIMINARY, FIRST, MAIN, THIRD, FINAL = range(5)
 STEP_NAMES = ("preliminary", "first", "main", "third", "final")
 
 
+# Not checked by jaxtyping's import hook: JAX rebuilds this pytree through __init__ with
+# non-array leaves (vmap axes, tree_map results).
+@typing.no_type_check
 @jax.tree_util.register_dataclass
 @dataclasses.dataclass(frozen=True)
 class Plan:
@@ -341,7 +345,7 @@ def plan(start: Config, goal: Config, n_circles: int = 3, route: str | None = No
 # -- sampling by travelled length ----------------------------------------------------------------
 
 def _evaluate_segments(segments: list[Segment], valid: Bool[Array, "*batch"],
-                       t: Float[Array, "*batch K"]) -> Config:
+                       t: Float[Array, "*#batch K"]) -> Config:
     """Positions at fractions ``t`` of the travelled length; t = 0, 1 give P_i, P_f exactly.
 
     The sample at arc length s = t·L lies on segment ``j`` = the number of segments (but the
@@ -404,7 +408,7 @@ def _times(num_samples: int, dtype) -> Float[Array, " K"]:
     return jnp.linspace(0.0, 1.0, num_samples, dtype=dtype)
 
 
-def _evaluate(p: Plan, t: Float[Array, "*batch K"]) -> Config:
+def _evaluate(p: Plan, t: Float[Array, "*#batch K"]) -> Config:
     """:func:`_evaluate_segments` on the segments of a plan."""
     segments = [(p.circle[..., k, :], p.start[..., k, :], p.end[..., k, :])
                 for k in range(p.circle.shape[-2])]
@@ -546,8 +550,10 @@ def default_chunk(num_samples: int) -> int:
     return min(16384, 1 << max(10, (2**22 // max(int(num_samples), 1)).bit_length() - 1))
 
 
+@no_type_check
 def plan_paths_chunked(start: Config, goal: Config, num_samples: int = 129, n_circles: int = 3,
-                       route: str | None = None, *, chunk: int | None = None, check: bool = True
+                       route: str | None = None, *, chunk: int | np.integer | None = None,
+                       check: bool = True
                        ) -> Iterator[Config]:
     """:func:`plan_paths` over a large batch, one chunk at a time, in bounded memory.
 

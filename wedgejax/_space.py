@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import dataclasses
 import re
+import typing
 from typing import Any
 
 import jax
@@ -16,7 +17,7 @@ import jax.numpy as jnp
 import numpy as np
 
 from ._status import Status
-from ._types import Angles, Array, ArrayLike, Circles, Float, Host, Int, Scalar
+from ._types import Angles, Array, ArrayLike, Circles, Float, Int, Numeric, Scalar
 
 __all__ = [
     "Config",
@@ -39,6 +40,9 @@ _DTYPE_SENTINEL = int(np.iinfo(np.int32).min)
 _FLOAT16 = (np.dtype(np.float16), np.dtype(jnp.bfloat16))
 
 
+# Not checked by jaxtyping's import hook: JAX rebuilds this pytree through __init__ with
+# non-array leaves (vmap axes, tree_map results), and a wrong dtype must reach the checks.
+@typing.no_type_check
 @jax.tree_util.register_dataclass
 @dataclasses.dataclass(frozen=True)
 class Config:
@@ -163,7 +167,7 @@ def _parse(cls, text: str, n_circles: int | None) -> Config:
     return cls.of(circles, angles)
 
 
-def _number(x: float, digits: int = 6) -> str:
+def _number(x: float | np.floating, digits: int = 6) -> str:
     """A float with ``digits`` significant digits, no float noise (0.3f32 → ``0.3``)."""
     return f"{float(x):.{digits}g}"
 
@@ -285,7 +289,7 @@ def safe_divide(num, den, default: float = 0.0):
     return jnp.where(ok, num / jnp.where(ok, den, 1.0), default)
 
 
-def vertex_distance(angle: Float[Host, "*batch"]) -> Scalar:
+def vertex_distance(angle: Float[Numeric, "*batch"]) -> Scalar:
     """δ(θ) = min(θ, 1 − θ): geodesic distance from a point at angle θ to the vertex v.
 
     Args:
@@ -297,8 +301,8 @@ def vertex_distance(angle: Float[Host, "*batch"]) -> Scalar:
     return jnp.minimum(angle, 1.0 - angle)
 
 
-def gamma_distance(circle1: Int[Host, "*b"], angle1: Float[Host, "*b"],
-                   circle2: Int[Host, "*b"], angle2: Float[Host, "*b"]) -> Scalar:
+def gamma_distance(circle1: Int[Numeric, "*b"], angle1: Float[Numeric, "*b"],
+                   circle2: Int[Numeric, "*b"], angle2: Float[Numeric, "*b"]) -> Scalar:
     """Geodesic distance on Γ: ``min(|θ−θ'|, 1−|θ−θ'|)`` on one circle, ``δ(θ)+δ(θ')`` otherwise.
 
     The two formulas agree when either point is the vertex, so circle labels at v do not matter.

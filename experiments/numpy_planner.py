@@ -1,4 +1,4 @@
-"""The two-robot planner (docs/model.md) as plain vectorized NumPy: a reference and a benchmark baseline.
+"""The two-robot planner (docs/model.md) in plain vectorized NumPy: reference and baseline.
 
 Same algorithm and conventions as :func:`wedgejax.plan_paths` (retract, first step, route,
 reverse; samples at t = k/(K − 1) by travelled length), written the way one would in NumPy:

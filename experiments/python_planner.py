@@ -1,4 +1,4 @@
-"""The two-robot planner (docs/model.md) as a pure-Python loop over pairs: a reference and a baseline.
+"""The two-robot planner (docs/model.md) as a pure-Python loop over pairs: reference, baseline.
 
 One pair at a time, scalar Python arithmetic (floats are IEEE doubles), no NumPy inside the
 loop: retract, classify, route, segments, then the samples at t = k/(K − 1) by travelled

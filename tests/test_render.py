@@ -182,8 +182,10 @@ def test_sample_case_uses_every_kind_of_step():
 @st.composite
 def _configs(draw):
     ca, cb = draw(st.integers(0, 2)), draw(st.integers(0, 2))
-    ta = draw(st.floats(0.0, 0.999, allow_subnormal=False, width=32))   # float32 angles:
-    tb = draw(st.floats(0.0, 0.999, allow_subnormal=False, width=32))   # no value rounds to v
+    # Angles as float32 stores them, tiny ones flushed to v as XLA does, before the guard.
+    ta, tb = (float(np.float32(draw(st.floats(0.0, 0.999, allow_subnormal=False))))
+              for _ in range(2))
+    ta, tb = (0.0 if x < 1e-30 else x for x in (ta, tb))
     if ca == cb and abs(ta - tb) < 1e-3 or ta == tb == 0.0:
         tb = (ta + 0.37) % 1.0
     return [ca, cb], [ta, tb]

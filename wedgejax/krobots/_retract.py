@@ -56,7 +56,8 @@ def normalized_distance(cfg: Config, n_circles: int) -> Float[Array, "*batch k"]
         float ``(*batch, k)``, 0 for a robot at v.
     """
     off = cfg.angle > 0
-    on = (cfg.circle[..., None, :] == jnp.arange(n_circles, dtype=cfg.circle.dtype)[:, None]) & off[..., None, :]
+    circles = jnp.arange(n_circles, dtype=cfg.circle.dtype)[:, None]
+    on = (cfg.circle[..., None, :] == circles) & off[..., None, :]
     counts = jnp.sum(on, axis=-1)                                      # (*b, n)
     m = jnp.take_along_axis(counts, jnp.clip(cfg.circle, 0, n_circles - 1), axis=-1)
     return jnp.where(off, (m + 1).astype(cfg.angle.dtype) * vertex_distance(cfg.angle), 0.0)

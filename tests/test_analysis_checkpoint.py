@@ -56,6 +56,7 @@ def crash_after(monkeypatch, count: int) -> list:
     return written
 
 
+@pytest.mark.slow
 def test_resume_after_a_crash_equals_one_run(tmp_path, monkeypatch, reference) -> None:
     written = crash_after(monkeypatch, 5)
     with pytest.raises(Crash):

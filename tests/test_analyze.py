@@ -358,6 +358,7 @@ _SHARDED = textwrap.dedent("""
 """)
 
 
+@pytest.mark.slow
 def test_two_devices_equal_one(tmp_path) -> None:
     path = tmp_path / "sharded.npz"
     env = dict(os.environ, XLA_FLAGS="--xla_force_host_platform_device_count=2",
@@ -387,6 +388,7 @@ def small_run(tmp_path_factory):
         return out, json.load(fh)
 
 
+@pytest.mark.slow
 def test_run_analysis_summary(small_run) -> None:
     out, summary = small_run
     with open(out / "summary.json") as fh:

@@ -67,7 +67,8 @@ def assert_same_paths(circle, angle, ref_circle, ref_angle, tol):
     np.testing.assert_array_equal(np.where(off_v, circle, 0), np.where(off_v, ref_circle, 0))
 
 
-@pytest.mark.parametrize(("n", "route"), CASES)
+@pytest.mark.parametrize(("n", "route"), [CASES[0], *(pytest.param(*c, marks=pytest.mark.slow)
+                                                       for c in CASES[1:])])
 @settings(max_examples=20)
 @given(data=st.data())
 def test_numpy_planner_matches_wedgejax_float32(n, route, data):
@@ -76,7 +77,8 @@ def test_numpy_planner_matches_wedgejax_float32(n, route, data):
     assert_same_paths(circle, angle, *reference(sc, sa, gc, ga, n, route), tol=1e-6)
 
 
-@pytest.mark.parametrize(("n", "route"), CASES[::2])
+@pytest.mark.parametrize(("n", "route"), [CASES[0], *(pytest.param(*c, marks=pytest.mark.slow)
+                                                       for c in CASES[2::2])])
 @settings(max_examples=20)
 @given(data=st.data())
 def test_python_planner_matches_wedgejax_float64(n, route, data):

@@ -111,6 +111,7 @@ EDGE_CASES = {
 }
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("dtype", [np.float32, np.float64])
 def test_gradients_finite_at_edge_cases(x64, dtype) -> None:
     other_c, other_a = (2, 1), (0.4, 0.9)

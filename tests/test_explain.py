@@ -61,6 +61,7 @@ def test_cli_reports_bad_input_clearly(capsys):
     assert "cannot parse" in capsys.readouterr().err
 
 
+@pytest.mark.slow
 def test_console_entry_point_runs():
     out = subprocess.run([sys.executable, "-m", "wedgejax", "plan", "--start",
                           "A=1:0.20,B=2:0.70", "--goal", "A=3:0.40,B=3:0.90"],

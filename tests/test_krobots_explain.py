@@ -25,6 +25,7 @@ def test_every_moving_segment_is_worded():
     assert "final step" in lines[-1] and "θ = 0.9" in lines[-1]
 
 
+@pytest.mark.slow
 def test_vertices_and_errors():
     g = graph(2, 3)
     text = describe_vertex(g.num_empty, 2, 3)

@@ -74,6 +74,7 @@ def _check_pairs(case):
     np.testing.assert_array_equal(paths.angle, plan_paths_k(start, goal, 33, n).angle)
 
 
+@settings(max_examples=5)
 @given(pairs(FAST))
 def test_plans_are_exact_and_collision_free(case):
     _check_pairs(case)

@@ -78,6 +78,7 @@ def test_optimal_path_is_a_collision_free_path_of_that_length(x64) -> None:
         assert length == pytest.approx(float(optimal_length(start[i], goal[i], resolution=R)))
 
 
+@pytest.mark.slow
 def test_never_longer_than_planned_paths_beyond_the_bound() -> None:
     start, goal = random_pairs(6, seed=2)
     optimum = optimal_length(start, goal, resolution=R)

@@ -15,6 +15,8 @@ from strategies import check_plan, check_samples, configs, sup_distance, to_conf
 
 import wedgejax as wj
 
+SLOW = pytest.mark.slow
+
 BATCH = 16
 K = 65
 pairs_of = st.lists(st.tuples(configs(), configs()), min_size=BATCH, max_size=BATCH)
@@ -71,8 +73,8 @@ def perturb(cfg: wj.Config, key, delta: float) -> wj.Config:
     return wj.Config(cfg.circle, jnp.mod(cfg.angle + delta * signs, 1.0))
 
 
-@pytest.mark.parametrize(("n", "route"), [(3, "zigzag"), (3, "shortest"), (2, "zigzag"),
-                                          (4, "shortest"), (5, "zigzag"), (1, "zigzag")])
+@pytest.mark.parametrize(("n", "route"), [(3, "zigzag"), *(pytest.param(*c, marks=SLOW) for c in [
+    (3, "shortest"), (2, "zigzag"), (4, "shortest"), (5, "zigzag"), (1, "zigzag")])])
 @given(st.lists(st.tuples(configs(generic=True), configs(generic=True)), min_size=BATCH,
                 max_size=BATCH), st.integers(0, 2**16))
 def test_continuous_at_generic_pairs(n, route, pairs, seed):
@@ -98,8 +100,8 @@ def test_continuous_at_generic_pairs(n, route, pairs, seed):
         assert (jump[ok] <= 100 * delta + 2e-5).all(), (delta, jump[ok])
 
 
-@pytest.mark.parametrize(("n", "route"), [(3, "zigzag"), (3, "shortest"), (2, "shortest"),
-                                          (4, "zigzag"), (5, "shortest")])
+@pytest.mark.parametrize(("n", "route"), [(3, "zigzag"), *(pytest.param(*c, marks=SLOW) for c in [
+    (3, "shortest"), (2, "shortest"), (4, "zigzag"), (5, "shortest")])])
 @pytest.mark.parametrize("robot", [0, 1])
 @pytest.mark.parametrize("which", ["start", "goal"])
 def test_jumps_where_exactly_one_robot_is_at_the_vertex(n, route, robot, which):
@@ -149,7 +151,8 @@ def test_one_circle_is_continuous_at_the_vertex_and_jumps_at_antipodes():
     assert sup_distance(wj.plan_paths(s, g, K, 1), wj.plan_paths(s2, near, K, 1)) < 1e-3
 
 
-@pytest.mark.parametrize("n", [1, 2, 3, 4, 5])
+@pytest.mark.parametrize("n", [1, pytest.param(2, marks=SLOW), pytest.param(3, marks=SLOW), 4,
+                               pytest.param(5, marks=SLOW)])
 @pytest.mark.parametrize("route", wj.ROUTES)
 @given(data=st.data())
 def test_guarantees_for_every_n_and_route(n, route, data):

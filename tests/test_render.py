@@ -87,6 +87,7 @@ def rendered(tmp_path_factory) -> Path:
     return out
 
 
+@pytest.mark.slow
 def test_every_figure_renders_with_its_caption(rendered):
     for spec in FIGURES:
         path = rendered / f"{spec.stem}.png"
@@ -107,6 +108,7 @@ def test_index_lists_every_figure(rendered):
     assert "(plan.gif)" in index
 
 
+@pytest.mark.slow
 def test_gif_has_frames(rendered):
     with Image.open(rendered / "plan.gif") as im:
         assert im.n_frames >= 60

@@ -304,8 +304,8 @@ def vertex_distance(angle: Float[Numeric, "*batch"]) -> Scalar:
     return jnp.minimum(angle, 1.0 - angle)
 
 
-def gamma_distance(circle1: Int[Numeric, "*b"], angle1: Float[Numeric, "*b"],
-                   circle2: Int[Numeric, "*b"], angle2: Float[Numeric, "*b"]) -> Scalar:
+def gamma_distance(circle1: Int[Numeric, "*#b"], angle1: Float[Numeric, "*#b"],
+                   circle2: Int[Numeric, "*#b"], angle2: Float[Numeric, "*#b"]) -> Scalar:
     """Geodesic distance on Γ: ``min(|θ−θ'|, 1−|θ−θ'|)`` on one circle, ``δ(θ)+δ(θ')`` otherwise.
 
     The two formulas agree when either point is the vertex, so circle labels at v do not matter.

@@ -142,7 +142,9 @@ def homotopy_k(cfg: Config, t: Float[Array, "*batch"] | float, n_circles: int) -
     lifted = edge_point(edge, s, n_circles, cfg.angle.shape[-1], cfg.angle.dtype)
     t = jnp.asarray(t, cfg.angle.dtype)[..., None]
     moved = jnp.where(t == 1, lifted, (1.0 - t) * cfg.angle + t * lifted)
-    moved = jnp.where(t == 0, cfg.angle, moved)
+    # A robot that r leaves in place stays exactly there: (1 − t)θ + tθ can round below the
+    # smallest normal float, which XLA flushes to the vertex.
+    moved = jnp.where((t == 0) | (lifted == cfg.angle), cfg.angle, moved)
     at_v = (s == 0)[..., None] & (cfg.angle == 0)
     angle = wrap(moved, at_v)
     return Config(jnp.broadcast_to(cfg.circle, angle.shape), angle)

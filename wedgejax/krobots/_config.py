@@ -18,8 +18,7 @@ from .._space import Config, gamma_distance
 from .._status import Status
 from .._types import Array, Int
 
-__all__ = ["LETTERS", "parse_k", "format_k", "status_k", "validate_k", "CYCLIC_ORDER",
-           "MESSAGES"]
+__all__ = ["LETTERS", "parse_k", "format_k", "status_k", "validate_k", "CYCLIC_ORDER"]
 
 LETTERS = string.ascii_uppercase
 """Robot letters: robot ``i`` is ``LETTERS[i]`` (at most 26 robots in text)."""
@@ -27,9 +26,6 @@ LETTERS = string.ascii_uppercase
 CYCLIC_ORDER = Status.CYCLIC_ORDER
 """Status of a pair on one circle (n = 1) whose cyclic orders of the robots differ: the two
 configurations lie in different path components of Conf_k(S¹), so no path joins them."""
-
-MESSAGES = Status.MESSAGES
-"""The message of every :class:`~wedgejax.Status` code."""
 
 _ITEM = re.compile(r"\s*([A-Z])\s*=\s*(\d+)\s*:\s*([^,\s]+)\s*")
 
@@ -175,7 +171,7 @@ def raise_invalid(cfg: Config, index: tuple, code: int, n_circles: int, name: st
                   count: int = 1) -> None:
     """Raise the ``ValueError`` of validation for the entry ``cfg[index]`` with ``code``."""
     where = f"{name}[{', '.join(map(str, index))}]" if index else name
-    reason = MESSAGES[code]
+    reason = Status(code).message
     if code == Status.CIRCLE_RANGE:
         reason += (f" (n_circles={n_circles}: circle indices 0 … {n_circles - 1}, written "
                    f"1 … {n_circles} in 'A=c:θ' text)")

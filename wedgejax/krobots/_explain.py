@@ -7,7 +7,7 @@ import numpy as np
 from .._explain import DOMAIN_NAMES, describe_point
 from .._planner import STEP_NAMES
 from .._status import Status
-from ._config import LETTERS, MESSAGES
+from ._config import LETTERS
 from ._graph import graph
 
 __all__ = ["explain_k", "describe_vertex"]
@@ -59,7 +59,7 @@ def explain_k(p) -> list[str]:
                          f"(shape {p.shape})")
     code = int(p.status)
     if code != Status.OK:
-        raise ValueError(f"invalid plan: {MESSAGES[code]}")
+        raise ValueError(f"invalid plan: {Status(code).message}")
     circle, start, end = np.asarray(p.circle), np.asarray(p.start), np.asarray(p.end)
     step = np.asarray(p.step)
     k = circle.shape[-1]

@@ -6,8 +6,9 @@
 - A persistent compilation cache (``.pytest_cache/jax``; ``WEDGEJAX_TEST_CACHE=0`` turns it off,
   ``WEDGEJAX_TEST_CACHE=DIR`` moves it) lets a second run of the suite reuse the first run's
   compiled kernels.
-- jaxtyping checks the array shapes and dtypes of the annotated functions of the core modules
-  at run time (beartype, :data:`TYPECHECKED`); ``WEDGEJAX_TYPECHECK=0`` turns it off.
+- jaxtyping checks the array shapes and dtypes of the annotated functions of the core, k-robot
+  and analyzer modules at run time (beartype, :data:`TYPECHECKED`); ``WEDGEJAX_TYPECHECK=0``
+  turns it off.
 - Hypothesis profiles: ``default`` (few examples, derandomized) and ``thorough``
   (``HYPOTHESIS_PROFILE=thorough``).
 """
@@ -31,6 +32,16 @@ TYPECHECKED = (
     "wedgejax._geometry",
     "wedgejax._differentiable",
     "wedgejax._network",
+    "wedgejax._refine",
+    "wedgejax._optimal",
+    "wedgejax.krobots._config",
+    "wedgejax.krobots._retract",
+    "wedgejax.krobots._planner",
+    "wedgejax.krobots._circle",
+    "wedgejax.analysis._directions",
+    "wedgejax.analysis._moves",
+    "wedgejax.analysis._kernel",
+    "wedgejax.analysis._measure",
 )
 """Modules whose annotated functions are shape-checked in the tests (installed before any
 test imports wedgejax)."""

@@ -2,7 +2,8 @@
 
 Each function draws on a matplotlib ``Axes`` it is given; matplotlib itself is imported lazily.
 Conventions (the paper's): robot A is a triangle, robot B a square; x axis = robot A, y axis =
-robot B; circles numbered 1 … n in labels; counterclockwise arrows where motion is shown.
+robot B; circles numbered 1 … n in labels; counterclockwise arrows where motion is shown. The
+k-robot pictures letter robots A, B, C, … in the Okabe–Ito colours (:data:`K_ROBOT_COLOR`).
 """
 
 from __future__ import annotations
@@ -18,14 +19,20 @@ if TYPE_CHECKING:
     from matplotlib.axes import Axes
 
 __all__ = [
-    "ROBOT_COLOR", "ROBOT_MARKER", "KIND_COLOR", "STEP_COLOR", "circle_kind", "arrow_along",
-    "arrowheads", "polylines", "trace_lines",
-    "gamma", "robots", "gamma_trail", "highlight_arc", "flat", "network_flat", "nodes_flat",
-    "flat_path", "chain", "chain_path", "petal", "subscript",
+    "ROBOT_COLOR", "ROBOT_MARKER", "K_ROBOT_COLOR", "K_ROBOT_MARKER", "LETTERS", "KIND_COLOR",
+    "STEP_COLOR", "circle_kind", "arrow_along", "arrowheads", "polylines", "trace_lines",
+    "gamma", "robots", "letter_offset", "gamma_trail", "highlight_arc", "flat", "network_flat",
+    "nodes_flat", "flat_path", "chain", "chain_path", "petal", "subscript",
 ]
 
 ROBOT_COLOR = ("#1d4ed8", "#dc2626")
 ROBOT_MARKER = ("^", "s")
+K_ROBOT_COLOR = ("#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9", "#000000")
+"""Colours of robots A, B, C, … in the k-robot pictures (Okabe–Ito, colour-blind safe)."""
+K_ROBOT_MARKER = ("^", "s", "o", "D", "v", "P", "X")
+"""Markers of robots A, B, C, … in the k-robot pictures."""
+LETTERS = "ABCDEFG"
+"""Robot letters of the pictures (as ``wedgejax.krobots`` letters robots in text)."""
 KIND_COLOR = {"V": "#15803d", "H": "#7e22ce", "D": "#ea580c", "zigzag": "#e11d48",
               "node": "#111827", "faint": "#cbd5e1"}
 STEP_COLOR = ("#475569", "#0891b2", "#e11d48", "#7c3aed", "#d97706")
@@ -141,20 +148,30 @@ def _center(k: int, n: int) -> np.ndarray:
 
 
 def robots(ax: Axes, circle, angle, n: int = 3, alpha: float = 1.0, size: float = 11,
-           labels: bool = True, suffix: str = "") -> None:
-    """Robots A (triangle) and B (square) at a configuration (circles, angles ``(2,)``)."""
-    for r in range(2):
+           labels: bool = True, suffix: str = "", colors=ROBOT_COLOR, markers=ROBOT_MARKER,
+           fontsize: float = 9, spacing: float = 0.26) -> None:
+    """Robots at a configuration (circles, angles ``(k,)``): by default A (triangle) and B
+    (square); ``colors`` and ``markers`` (e.g. :data:`K_ROBOT_COLOR`) style robot r, its letter
+    goes ``spacing`` towards the circle's center."""
+    for r in range(len(circle)):
         xy = geo.gamma_xy(int(circle[r]), float(angle[r]) % 1.0, n)
-        ax.plot(*xy, ROBOT_MARKER[r], ms=size, color=ROBOT_COLOR[r], alpha=alpha, zorder=8,
+        ax.plot(*xy, markers[r], ms=size, color=colors[r], alpha=alpha, zorder=8,
                 markeredgecolor="white", markeredgewidth=0.8)
         if labels:
-            inward = _center(int(circle[r]), n) - xy
-            offset = 0.26 * inward / max(np.linalg.norm(inward), 1e-9)
-            if np.linalg.norm(xy) < 1e-9:
-                offset = np.array([-0.28, 0.02]) if r == 0 else np.array([0.28, 0.02])
-            x, y = xy + offset
-            ax.text(float(x), float(y), "AB"[r] + suffix, fontsize=9, color=ROBOT_COLOR[r],
+            x, y = xy + letter_offset(xy, int(circle[r]), r, n, spacing)
+            ax.text(float(x), float(y), LETTERS[r] + suffix, fontsize=fontsize, color=colors[r],
                     ha="center", va="center", alpha=alpha, zorder=9, fontweight="bold")
+
+
+def letter_offset(xy: np.ndarray, circle: int, robot: int, n: int = 3, spacing: float = 0.26
+                  ) -> np.ndarray:
+    """Where a robot's letter goes from its point ``xy`` of Γ: ``spacing`` towards the center
+    of its circle, or beside v (A to the left, the others to the right) for a robot at v."""
+    inward = _center(circle, n) - xy
+    offset = spacing * inward / max(np.linalg.norm(inward), 1e-9)
+    if np.linalg.norm(xy) < 1e-9:
+        offset = np.array([-0.28, 0.02]) if robot == 0 else np.array([0.28, 0.02])
+    return offset
 
 
 def gamma_trail(ax: Axes, circle, angle, robot: int, n: int = 3, color: str | None = None,

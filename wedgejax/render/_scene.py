@@ -1,7 +1,8 @@
-"""The computed objects the figures show: the sample plan, its steps, and the homotopy traces.
+"""The computed objects the figures show: the sample plans, their steps, and the homotopy traces.
 
 Everything is computed with the library (``plan``, ``path_at``, ``plan_paths``, ``homotopy``,
-``retract``) and cached, so each figure reads the same numbers.
+``retract``; ``krobots.plan_k`` for the k-robot sample) and cached, so each figure reads the
+same numbers.
 """
 
 from __future__ import annotations
@@ -15,10 +16,11 @@ import numpy as np
 if TYPE_CHECKING:
     from .._planner import Plan
     from .._space import Config
+    from ..krobots import KPlan
 
 __all__ = [
     "SAMPLE_PAIR", "SampleCase", "sample_case", "segment_samples", "traces", "grid_configs",
-    "square_grid_lines",
+    "square_grid_lines", "K_SAMPLE_PAIR", "KSampleCase", "k_sample_case", "steps_at",
 ]
 
 SAMPLE_PAIR = ("A=1:0.20,B=2:0.70", "A=1:0.80,B=1:0.10")
@@ -73,12 +75,70 @@ def sample_case(pair: tuple[str, str] = SAMPLE_PAIR) -> SampleCase:
 
     start, goal = Config.parse(pair[0]), Config.parse(pair[1])
     p = plan(start, goal)
-    lengths = np.asarray(p.segment_length, float)
+    return SampleCase(start, goal, p, np.asarray(p.circle), np.asarray(p.start, float),
+                      np.asarray(p.end, float), np.asarray(p.step),
+                      _t_edges(np.asarray(p.segment_length, float)))
+
+
+def _t_edges(lengths: np.ndarray) -> np.ndarray:
+    """The path parameter t (by travelled length) at the boundaries of segments of ``lengths``."""
     total = lengths.sum()
     t_edges = np.concatenate([[0.0], np.cumsum(lengths) / total])
     t_edges[-1] = 1.0
-    return SampleCase(start, goal, p, np.asarray(p.circle), np.asarray(p.start, float),
-                      np.asarray(p.end, float), np.asarray(p.step), t_edges)
+    return t_edges
+
+
+def steps_at(t_edges: np.ndarray, step: np.ndarray, t: np.ndarray) -> np.ndarray:
+    """The algorithm step (``step`` of the segment, 0 … 4) at each path parameter ``t``.
+
+    A t on a segment boundary belongs to the segment that starts there (segments of length 0
+    are never reported).
+    """
+    segment = np.clip(np.searchsorted(t_edges, t, side="right") - 1, 0, len(step) - 1)
+    return np.asarray(step)[segment]
+
+
+K_SAMPLE_PAIR = ("A=1:0.20,B=2:0.70,C=3:0.50", "A=3:0.40,B=1:0.90,C=2:0.25")
+"""The 3-robot sample pair (P_i, P_f) on Γ = ∨₃ S¹ of ``krobots_plan.gif`` (circles from 1).
+
+Both ends are generic (neither r(P_i) nor r(P_f) is a vertex of G: domain U′), and the route
+in G moves every robot through v onto another circle (A: 1 → 3, B: 2 → 1, C: 3 → 2), so the
+animation shows each robot passing the junction while the others make room.
+(tests/test_render_krobots.py checks these claims on the computed plan.)
+"""
+
+
+@dataclasses.dataclass(frozen=True, eq=False)
+class KSampleCase:
+    """A k-robot sample plan, unbatched.
+
+    Attributes:
+        start, goal: the configurations P_i, P_f (shape ``(k,)``).
+        plan: the :class:`~wedgejax.krobots.KPlan`.
+        step: ``(S,)`` the algorithm step of each segment.
+        t_edges: ``(S + 1,)`` the path parameter t at the segment boundaries (by length).
+    """
+
+    start: Config
+    goal: Config
+    plan: KPlan
+    step: np.ndarray
+    t_edges: np.ndarray
+
+
+@functools.cache
+def k_sample_case(pair: tuple[str, str] = K_SAMPLE_PAIR, n_circles: int = 3) -> KSampleCase:
+    """Plan a k-robot pair given as ``"A=c:θ,B=c:θ,…"`` texts with ``krobots.plan_k`` (cached).
+
+    Raises:
+        ValueError: a configuration does not parse, is invalid, or (n = 1) the pair has no path.
+    """
+    from ..krobots import parse_k, plan_k
+
+    start, goal = parse_k(pair[0]), parse_k(pair[1])
+    p = plan_k(start, goal, n_circles=n_circles)
+    lengths = np.abs(np.asarray(p.end, float) - np.asarray(p.start, float)).sum(-1)
+    return KSampleCase(start, goal, p, np.asarray(p.step), _t_edges(lengths))
 
 
 def segment_samples(case: SampleCase, k: int, num: int = 48, reverse: bool = False

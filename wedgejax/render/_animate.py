@@ -13,16 +13,20 @@ from pathlib import Path
 
 import numpy as np
 
-from .._planner import STEP_NAMES
+from .._planner import MAIN, STEP_NAMES
 from . import _draw as draw
 from . import _geometry as geo
 from ._scene import K_SAMPLE_PAIR, SAMPLE_PAIR, k_sample_case, sample_case, steps_at
 
-__all__ = ["animate_plan", "animate_plan_k", "KFrames", "krobot_frames", "STEP_WORDS"]
+__all__ = ["animate_plan", "animate_plan_k", "KFrames", "krobot_frames", "krobots_plan_gif",
+           "STEP_WORDS"]
 
 STEP_WORDS = ("retract onto G", "to a vertex of G", "a route in G", "from a vertex of G",
               "from G to P_f")
 """What the k-robot planner's steps preliminary, first, main, third, final do, in words."""
+
+_SHORT_STEP_NAMES = ("prelim.", "1st", "main", "3rd", "final")
+"""Step names on the timeline (the title names the current step in full)."""
 
 _HOLD_MS = 1200
 """Display time of the first and last frames."""
@@ -246,8 +250,8 @@ def _timeline(ax, case) -> None:
             continue
         lo, hi = case.t_edges[on[0]], case.t_edges[on[-1] + 1]
         ax.axvspan(lo, hi, color=draw.STEP_COLOR[s], alpha=0.3, lw=0)
-        ax.text((lo + hi) / 2, 0.5, STEP_NAMES[s], ha="center", va="center", fontsize=8,
-                color="#0f172a", clip_on=True)
+        ax.text((lo + hi) / 2, 0.5, _SHORT_STEP_NAMES[s], ha="center", va="center",
+                fontsize=8, color="#0f172a", clip_on=True)
     ax.set_xlim(0, 1)
     ax.set_ylim(0, 1)
     ax.set_yticks([])
@@ -304,3 +308,19 @@ def krobot_frames(pair: tuple[str, str] = K_SAMPLE_PAIR, n_circles: int = 3, fra
         titles.append(title.get_text())
     size = dots[0].get_markersize() * dpi / 72
     return KFrames(images, t, circle, angle, np.array(data_xy), np.array(pixel_xy), size, titles)
+
+
+def krobots_plan_gif(path: str | os.PathLike) -> str:
+    """Write ``krobots_plan.gif`` (:func:`animate_plan_k` of :data:`K_SAMPLE_PAIR`); return
+    its note: the domain and the vertices of G that the route joins, and its number of edges."""
+    from .._explain import DOMAIN_NAMES
+    from ..krobots import describe_vertex
+
+    animate_plan_k(path)
+    case = k_sample_case()
+    p, k = case.plan, int(case.start.angle.shape[-1])
+    moves = int(np.sum((case.step == MAIN) & (np.diff(case.t_edges) > 0)))
+    u_i, u_f = (describe_vertex(int(u), p.n_circles, k) for u in np.asarray(p.vertices))
+    return (f"P_i = {K_SAMPLE_PAIR[0]}, P_f = {K_SAMPLE_PAIR[1]} (krobots.plan_k, domain "
+            f"{DOMAIN_NAMES[int(p.domain)]}′); the route in G: {moves} edges from [{u_i}] to "
+            f"[{u_f}]")

@@ -23,7 +23,8 @@ from .._network import Network, network
 __all__ = [
     "GAP", "pole_direction", "gamma_xy", "gamma_arc", "flat_xy", "flat_pieces", "square_origin",
     "edge_flat", "node_flat_points", "locate", "zigzag_edges", "exterior_edges", "ChainLayout",
-    "chain_layout", "spanning_tree", "segment_labels", "border_circles", "connecting_circles",
+    "chain_layout", "spanning_tree", "graph_spanning_tree", "segment_labels", "border_circles",
+    "connecting_circles",
 ]
 
 GAP = 0.18
@@ -347,12 +348,19 @@ def spanning_tree(net: Network) -> tuple[tuple[int, ...], tuple[int, ...]]:
     """(tree edges, petal edges) of N: a spanning tree by networkx (Kruskal on the multigraph of
     nodes and semicircle edges, each of weight 1); contracting the tree leaves one petal per other
     edge, so ``len(petals) = E − (M − 1) = b₁(N)``."""
+    return graph_spanning_tree(net.num_nodes, net.edge_nodes)
+
+
+def graph_spanning_tree(num_vertices: int, ends) -> tuple[tuple[int, ...], tuple[int, ...]]:
+    """(tree edges, petal edges) of the multigraph with edges ``ends[e] = (u, w)``: a spanning
+    forest by networkx (Kruskal, every edge of weight 1) and the other edges. Contracting the
+    forest leaves ``len(petals) = E − V + b₀`` loops."""
     import networkx as nx
 
     graph = nx.MultiGraph()
-    graph.add_nodes_from(range(net.num_nodes))
-    for e, (u, w) in enumerate(net.edge_nodes):
+    graph.add_nodes_from(range(num_vertices))
+    for e, (u, w) in enumerate(ends):
         graph.add_edge(int(u), int(w), key=e)
     tree = {k for _, _, k in nx.minimum_spanning_edges(graph, algorithm="kruskal", keys=True,
                                                        data=False)}
-    return tuple(sorted(tree)), tuple(e for e in range(net.num_edges) if e not in tree)
+    return tuple(sorted(tree)), tuple(e for e in range(len(ends)) if e not in tree)

@@ -1,4 +1,5 @@
-"""The registry of the paper's 41 figures: number, file name, caption and drawing function.
+"""The registry of the figures: the paper's 41 (number, file name, caption, drawing function) and
+the figures of k robots beyond the paper (:data:`EXTRA_FIGURES`).
 
 The numbers follow the order of the paper's captions, 1 … 41. Each entry carries the caption
 twice: ``caption`` in plain Unicode (file metadata, the index page) and ``tex``, the paper's own
@@ -10,9 +11,10 @@ from __future__ import annotations
 import dataclasses
 from collections.abc import Callable
 
+from . import _animate, _kgraph
 from . import _figures as f
 
-__all__ = ["FigureSpec", "FIGURES", "figure_spec"]
+__all__ = ["FigureSpec", "FIGURES", "figure_spec", "ExtraSpec", "EXTRA_FIGURES"]
 
 
 @dataclasses.dataclass(frozen=True)
@@ -153,3 +155,33 @@ def figure_spec(number: int) -> FigureSpec:
         if spec.number == number:
             return spec
     raise ValueError(f"no figure {number}; the paper's figures are 1 … {len(FIGURES)}")
+
+
+@dataclasses.dataclass(frozen=True)
+class ExtraSpec:
+    """A figure beyond the paper's (no number): a picture or an animation.
+
+    Attributes:
+        stem: the file name without extension.
+        caption: the caption in plain Unicode (file metadata, the index page, docs/figures.md).
+        draw: a picture's function draws into an empty matplotlib ``Figure`` (its title
+            included) and returns a note; an animation's writes the GIF at the path it is given
+            and returns a note.
+        animated: whether the figure is an animated GIF (written as ``<stem>.gif``).
+        size: a picture's size in inches.
+    """
+
+    stem: str
+    caption: str
+    draw: Callable[..., str]
+    animated: bool = False
+    size: tuple[float, float] = (12.0, 5.8)
+
+
+EXTRA_FIGURES: tuple[ExtraSpec, ...] = (
+    ExtraSpec("krobots_graph", "The graph G of 3 robots on Γ = ∨₃ S¹, by vertex type and as a "
+              "bouquet of circles", _kgraph.krobots_graph),
+    ExtraSpec("krobots_plan", "A plan of 3 robots on Γ = ∨₃ S¹, animated",
+              _animate.krobots_plan_gif, animated=True),
+)
+"""The figures of k robots (``wedgejax.krobots``), drawn after the paper's."""

@@ -1,5 +1,5 @@
 """``render_figures``: draw the registry's figures headlessly (Agg) into files, plus the index page
-that states the command used and the animation of the sample plan."""
+that states the command used, the animation of the sample plan and the figures of k robots."""
 
 from __future__ import annotations
 
@@ -9,9 +9,10 @@ import textwrap
 from collections.abc import Iterable
 from pathlib import Path
 
-from ._registry import FIGURES, FigureSpec, figure_spec
+from ._registry import EXTRA_FIGURES, FIGURES, ExtraSpec, FigureSpec, figure_spec
 
-__all__ = ["render_figures", "render_figure", "write_index", "figures_command", "FORMATS"]
+__all__ = ["render_figures", "render_figure", "render_extra", "write_index", "figures_command",
+           "FORMATS"]
 
 FORMATS = ("png", "pdf", "svg")
 INDEX_NAME = "README.md"
@@ -41,24 +42,62 @@ def render_figure(spec: FigureSpec, path: str | os.PathLike, fmt: str = "png", d
     Returns:
         The figure's note.
     """
+    # mathtext sets the subscript of \bigvee below it; {\bigvee}_3 puts it beside, as in TeX.
+    title = spec.tex.replace(r"\bigvee_", r"{\bigvee}_")
+    return _draw_and_save(spec.draw, spec.size, f"Figure {spec.number}. {title}",
+                          spec.caption, f"Figure {spec.number}. ", path, fmt, dpi)
+
+
+def _draw_and_save(draw, size: tuple[float, float], title: str | None, caption: str,
+                   prefix: str, path: str | os.PathLike, fmt: str, dpi: int) -> str:
+    """Draw into a new figure (``title`` as its title unless None), the note under it, and save
+    it with the caption in its metadata; return the note."""
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
 
-    fig = Figure(figsize=spec.size, layout="constrained")
+    fig = Figure(figsize=size, layout="constrained")
     FigureCanvasAgg(fig)
-    note = spec.draw(fig)
-    # mathtext sets the subscript of \bigvee below it; {\bigvee}_3 puts it beside, as in TeX.
-    title = spec.tex.replace(r"\bigvee_", r"{\bigvee}_")
-    fig.suptitle(f"Figure {spec.number}. {title}", fontsize=12)
-    fig.supxlabel(textwrap.fill(note, width=int(spec.size[0] * 16)), fontsize=7.5,
+    note = draw(fig)
+    if title is not None:
+        fig.suptitle(title, fontsize=12)
+    fig.supxlabel(textwrap.fill(note, width=int(size[0] * 16)), fontsize=7.5,
                   style="italic", color="#334155")
-    description = f"Figure {spec.number}. {spec.caption}. {note}"
-    fig.savefig(path, format=fmt, dpi=dpi, metadata=_metadata(fmt, spec.caption, description))
+    description = f"{prefix}{caption}. {note}"
+    fig.savefig(path, format=fmt, dpi=dpi, metadata=_metadata(fmt, caption, description))
     return note
 
 
+def extra_path(spec: ExtraSpec, out: str | os.PathLike, fmt: str = "png") -> Path:
+    """Where a figure beyond the paper's goes in ``out``: ``<stem>.gif`` for an animation,
+    else ``<stem>.<fmt>``."""
+    return Path(out) / f"{spec.stem}.{'gif' if spec.animated else fmt}"
+
+
+def render_extra(spec: ExtraSpec, out: str | os.PathLike, fmt: str = "png", dpi: int = 100
+                 ) -> tuple[Path, str]:
+    """Draw one figure beyond the paper's (:data:`EXTRA_FIGURES`) into the folder ``out``.
+
+    A picture is drawn headlessly with its own title, the note under it and the caption in the
+    file's metadata (as :func:`render_figure`); an animation is written as a GIF.
+
+    Args:
+        spec: the registry entry.
+        out: the output folder.
+        fmt: a picture's format, ``"png"``, ``"pdf"`` or ``"svg"``.
+        dpi: a picture's resolution (an animation has its own).
+
+    Returns:
+        The path written and the figure's note.
+    """
+    path = extra_path(spec, out, fmt)
+    if spec.animated:
+        return path, spec.draw(path)
+    return path, _draw_and_save(spec.draw, spec.size, None, spec.caption, "", path, fmt, dpi)
+
+
 def figures_command(out: str | os.PathLike, only: Iterable[int] | None = None, fmt: str = "png",
-                    dpi: int = 100, gif: bool | None = None, index: bool | None = None) -> str:
+                    dpi: int = 100, gif: bool | None = None, index: bool | None = None,
+                    extras: bool | None = None) -> str:
     """The command that renders figures with these arguments, as the index page states it.
 
     The ``wedgejax figures`` command line when the arguments are ones it can express (its
@@ -72,12 +111,13 @@ def figures_command(out: str | os.PathLike, only: Iterable[int] | None = None, f
         dpi: the resolution of raster output.
         gif: whether ``plan.gif`` was requested (None: the default).
         index: whether the index page was requested (None: the default).
+        extras: whether the figures of k robots were requested (None: the default).
 
     Returns:
         One line of shell or Python text.
     """
     numbers = None if only is None else [int(k) for k in only]
-    if dpi == 100 and gif is None and index is None:
+    if dpi == 100 and gif is None and index is None and extras is None:
         words = ["wedgejax", "figures", "--out", shlex.quote(os.fspath(out))]
         if numbers is not None:
             words += ["--only", ",".join(map(str, numbers))]
@@ -86,14 +126,16 @@ def figures_command(out: str | os.PathLike, only: Iterable[int] | None = None, f
         return " ".join(words)
     args = [repr(os.fspath(out))]
     for name, value, default in (("only", numbers, None), ("fmt", fmt, "png"), ("dpi", dpi, 100),
-                                 ("gif", gif, None), ("index", index, None)):
+                                 ("gif", gif, None), ("index", index, None),
+                                 ("extras", extras, None)):
         if value != default:
             args.append(f"{name}={value!r}")
     return f"wedgejax.render_figures({', '.join(args)})"
 
 
 def write_index(out: str | os.PathLike, notes: dict[int, str], fmt: str = "png",
-                gif: bool = True, command: str | None = None) -> Path:
+                gif: bool = True, command: str | None = None,
+                extras: dict[str, str] | None = None) -> Path:
     """Write the index page ``README.md`` in ``out``: every figure drawn, with its caption and note.
 
     Args:
@@ -103,6 +145,8 @@ def write_index(out: str | os.PathLike, notes: dict[int, str], fmt: str = "png",
         gif: link ``plan.gif`` (the animated sample plan) at the top.
         command: the command that produced the files, stated on the page (default
             :func:`figures_command` of ``out``, the listed figures and ``fmt``).
+        extras: stem → note of the figures of k robots drawn (:data:`EXTRA_FIGURES`), listed
+            after the paper's.
 
     Returns:
         The path of the page written.
@@ -134,14 +178,53 @@ def write_index(out: str | os.PathLike, notes: dict[int, str], fmt: str = "png",
         if spec.number in notes:
             lines += [f"### Figure {spec.number}. {spec.caption}", "",
                       f"![Figure {spec.number}]({spec.stem}.{fmt})", ""]
+    lines += _extra_lines(extras or {}, fmt)
     path = out / INDEX_NAME
     path.write_text("\n".join(lines), encoding="utf-8")
     return path
 
 
+def _extra_lines(extras: dict[str, str], fmt: str) -> list[str]:
+    """The index page's section on the figures of k robots drawn (stem → note)."""
+    specs = [spec for spec in EXTRA_FIGURES if spec.stem in extras]
+    if not specs:
+        return []
+    lines = ["## Beyond the paper: k robots", "",
+             "Drawn from `wedgejax.krobots` (robots A, B, C, … in colour-blind-safe colours).", ""]
+    for spec in specs:
+        name = extra_path(spec, "", fmt).name
+        lines += [f"### {spec.caption}", "", f"![{spec.caption}]({name})", "",
+                  extras[spec.stem], ""]
+    return lines
+
+
+def _draw_all(out: Path, specs, fmt: str, dpi: int, gif: bool, extras: bool, bar):
+    """Draw the paper's figures ``specs``, ``plan.gif`` and the figures of k robots, as asked,
+    updating the progress bar; return (paths written, notes by number, notes by stem)."""
+    written, notes, extra_notes = [], {}, {}
+    for spec in specs:
+        bar.set_postfix_str(spec.stem)
+        path = out / f"{spec.stem}.{fmt}"
+        notes[spec.number] = render_figure(spec, path, fmt, dpi)
+        written.append(path)
+        bar.update()
+    if gif:
+        from ._animate import animate_plan
+
+        bar.set_postfix_str(GIF_NAME)
+        written.append(animate_plan(out / GIF_NAME))
+        bar.update()
+    for extra in EXTRA_FIGURES if extras else ():
+        bar.set_postfix_str(extra.stem)
+        path, extra_notes[extra.stem] = render_extra(extra, out, fmt, dpi)
+        written.append(path)
+        bar.update()
+    return written, notes, extra_notes
+
+
 def render_figures(out: str | os.PathLike, only: Iterable[int] | None = None, fmt: str = "png",
                    dpi: int = 100, progress: bool = True, gif: bool | None = None,
-                   index: bool | None = None) -> list[Path]:
+                   index: bool | None = None, extras: bool | None = None) -> list[Path]:
     """Render the paper's figures headlessly into ``out`` as ``figNN_<slug>.<fmt>``.
 
     Every figure is drawn from the library's computed objects (the network, the homotopy traces,
@@ -157,9 +240,12 @@ def render_figures(out: str | os.PathLike, only: Iterable[int] | None = None, fm
         gif: also write ``plan.gif``, the animation of the sample plan (default: when drawing
             all figures).
         index: also write ``README.md``, the index page (default: when drawing all figures).
+        extras: also draw the figures of k robots, :data:`EXTRA_FIGURES` (``krobots_graph``
+            in ``fmt``, ``krobots_plan.gif``; default: when drawing all figures).
 
     Returns:
-        The paths written: the figures in the order drawn, then ``plan.gif``, then the index.
+        The paths written: the figures in the order drawn, then ``plan.gif``, then the figures
+        of k robots, then the index.
 
     Raises:
         ValueError: ``fmt`` is not one of :data:`FORMATS`, or a number of ``only`` is not a
@@ -171,28 +257,17 @@ def render_figures(out: str | os.PathLike, only: Iterable[int] | None = None, fm
         raise ValueError(f"format must be one of {FORMATS}, got {fmt!r}")
     specs = FIGURES if only is None else tuple(figure_spec(int(k)) for k in only)
     everything = only is None
-    gif = everything if gif is None else gif
-    index = everything if index is None else index
+    flags = {"gif": gif, "index": index, "extras": extras}
+    gif, index, extras = (everything if v is None else v for v in flags.values())
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
-    written, notes = [], {}
-    bar = tqdm(total=len(specs) + int(gif), desc="figures", unit="fig", disable=not progress)
-    with bar:
-        for spec in specs:
-            bar.set_postfix_str(spec.stem)
-            path = out / f"{spec.stem}.{fmt}"
-            notes[spec.number] = render_figure(spec, path, fmt, dpi)
-            written.append(path)
-            bar.update()
-        if gif:
-            from ._animate import animate_plan
-
-            bar.set_postfix_str(GIF_NAME)
-            written.append(animate_plan(out / GIF_NAME))
-            bar.update()
+    todo = len(specs) + int(gif) + len(EXTRA_FIGURES) * int(extras)
+    with tqdm(total=todo, desc="figures", unit="fig", disable=not progress) as bar:
+        written, notes, extra_notes = _draw_all(out, specs, fmt, dpi, gif, extras, bar)
     if index:
+        given = {k: None if v is None or v == everything else v for k, v in flags.items()}
         command = figures_command(out, None if everything else [s.number for s in specs], fmt,
-                                  dpi, None if gif == everything else gif,
-                                  None if index == everything else index)
-        written.append(write_index(out, notes, fmt, gif=gif, command=command))
+                                  dpi, given["gif"], given["index"], extras=given["extras"])
+        written.append(write_index(out, notes, fmt, gif=gif, command=command,
+                                   extras=extra_notes))
     return written

@@ -10,6 +10,7 @@ from __future__ import annotations
 import dataclasses
 import os
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -165,6 +166,7 @@ class KFrames:
         pixel_xy: ``(F, k, 2)`` the same in image pixels (column, row from the top).
         marker_px: the markers' diameter in pixels.
         titles: the title text of each frame (t and the step named).
+        figure: the matplotlib ``Figure`` the frames were drawn from (its last frame).
     """
 
     images: list
@@ -175,6 +177,7 @@ class KFrames:
     pixel_xy: np.ndarray
     marker_px: float
     titles: list[str]
+    figure: Any
 
 
 def animate_plan_k(path: str | os.PathLike, pair: tuple[str, str] = K_SAMPLE_PAIR,
@@ -307,7 +310,8 @@ def krobot_frames(pair: tuple[str, str] = K_SAMPLE_PAIR, n_circles: int = 3, fra
         pixel_xy.append(np.stack([px[:, 0], height - px[:, 1]], -1))
         titles.append(title.get_text())
     size = dots[0].get_markersize() * dpi / 72
-    return KFrames(images, t, circle, angle, np.array(data_xy), np.array(pixel_xy), size, titles)
+    return KFrames(images, t, circle, angle, np.array(data_xy), np.array(pixel_xy), size, titles,
+                   fig)
 
 
 def krobots_plan_gif(path: str | os.PathLike) -> str:

@@ -175,7 +175,7 @@ class ExtraSpec:
     caption: str
     draw: Callable[..., str]
     animated: bool = False
-    size: tuple[float, float] = (12.0, 5.8)
+    size: tuple[float, float] = (12.0, 5.3)
 
 
 EXTRA_FIGURES: tuple[ExtraSpec, ...] = (

@@ -228,7 +228,8 @@ def _k_background(ax_g, ax_t, case, dense, n: int) -> None:
     for r in range(k):
         draw.gamma_trail(ax_g, circle, angle, r, n, color=draw.K_ROBOT_COLOR[r], lw=2.0,
                          arrow=False, offset=0.045 * (r - (k - 1) / 2))
-    ends = [(case.start, dict(mfc="none", alpha=0.9)), (case.goal, dict(alpha=0.3))]
+    ends: list[tuple[Any, dict[str, Any]]] = [(case.start, dict(mfc="none", alpha=0.9)),
+                                              (case.goal, dict(alpha=0.3))]
     for cfg, style in ends:
         for r in range(k):
             xy = geo.gamma_xy(int(cfg.circle[r]), float(cfg.angle[r]), n)

@@ -13,7 +13,7 @@ per other edge, b₁ = E − V + b₀ loops at one point.
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -38,7 +38,7 @@ INSET_VERTICES = (
 """The vertices of G(3 robots, 3 circles) pictured in insets (``describe_vertex`` text) and
 where each inset goes (lower-left corner, axes fraction)."""
 
-_EMPTY_STYLE = dict(marker="o", color="white", mec="#000000", mew=1.0)
+_EMPTY_STYLE: dict[str, Any] = dict(marker="o", color="white", mec="#000000", mew=1.0)
 _SIDE_STYLE = ("-", (0, (2.2, 1.4)))
 """Line styles of edges into the first (θ near 0) and the last (θ near 1) place of a circle."""
 _TREE_COLOR = "#BBBBBB"
@@ -151,9 +151,10 @@ def _group_labels(ax: Axes, g: Graph) -> None:
         key = tuple(int(m) for m in counts[v])
         if key not in seen:
             seen.add(key)
-            ax.text(*centers[v], "".join(map(str, key)), fontsize=7, ha="center", va="center",
-                    color="#333333", zorder=6, bbox=dict(boxstyle="round,pad=0.12", fc="white",
-                                                          ec="none", alpha=0.85))
+            x, y = centers[v]
+            ax.text(float(x), float(y), "".join(map(str, key)), fontsize=7, ha="center",
+                    va="center", color="#333333", zorder=6,
+                    bbox=dict(boxstyle="round,pad=0.12", fc="white", ec="none", alpha=0.85))
 
 
 def _inset(ax: Axes, g: Graph, vertex: int, xy: np.ndarray, corner) -> None:
@@ -208,7 +209,7 @@ def _bouquet_panel(ax: Axes, g: Graph, petals) -> None:
 
     order = sorted(petals, key=lambda e: (int(g.edge_robot[e]), int(g.edge_side[e]), e))
     turn = np.pi / 2 + 2 * np.pi * np.arange(len(order)) / max(len(order), 1)
-    loops = np.stack([draw.petal((0, 0), a, 1.0, 0.07) for a in turn]) if order else []
+    loops: list[np.ndarray] = [draw.petal((0, 0), a, 1.0, 0.07) for a in turn]
     for r in range(g.n_robots):
         for side in (0, 1):
             pick = [j for j, e in enumerate(order)

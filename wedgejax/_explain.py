@@ -9,37 +9,13 @@ from __future__ import annotations
 import numpy as np
 
 from ._network import network
-from ._planner import STEP_NAMES, Plan
+from ._planner import Plan
 from ._status import Status, message
+from ._steps import DOMAIN_NAMES, STEP_NAMES, describe_point
 
 __all__ = ["explain", "describe_point", "DOMAIN_NAMES"]
 
-DOMAIN_NAMES = ("U", "V", "W")
-"""Names of the domains of continuity 0, 1, 2 (written U', V', W' in text)."""
-
 STATE_NAMES = ("a node", "a cross state", "a diagonal state")
-
-
-def describe_point(angle: float, digits: int = 6) -> str:
-    """``"the vertex"``, ``"the pole"`` or ``"θ = 0.25"`` for an angle (a fraction of a turn).
-
-    Args:
-        angle: the angle; θ = 1 (v reached from above) is the vertex.
-        digits: significant digits of a generic angle.
-
-    Returns:
-        The description.
-    """
-    angle = float(angle) % 1.0
-    if angle == 0.0:
-        return "the vertex"
-    if angle == 0.5:
-        return "the pole"
-    for more in range(digits, 18):             # a point near v or the pole never reads as it
-        text = f"{angle:.{more}g}"
-        if float(text) not in (0.0, 0.5, 1.0):
-            break
-    return f"θ = {text}"
 
 
 def _ends(a: float, b: float) -> tuple[str, str]:

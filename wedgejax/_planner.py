@@ -42,6 +42,7 @@ from ._retract import retract_unchecked as retract
 from ._retract import same_circle
 from ._space import Config, as_config, as_float, common_float, safe_divide, status, validate
 from ._status import Status, error_if, raise_on_failure
+from ._steps import FINAL, FIRST, MAIN, PRELIMINARY, STEP_NAMES, THIRD, check_num_samples, times
 from ._types import Array, Bool, Float, Int, no_type_check
 
 __all__ = [
@@ -50,10 +51,6 @@ __all__ = [
     "PRELIMINARY", "FIRST", "MAIN", "THIRD", "FINAL", "STEP_NAMES", "default_route",
     "NODE", "CROSS", "DIAGONAL",
 ]
-
-PRELIMINARY, FIRST, MAIN, THIRD, FINAL = range(5)
-STEP_NAMES = ("preliminary", "first", "main", "third", "final")
-
 
 # Not checked by jaxtyping's import hook: JAX rebuilds this pytree through __init__ with
 # non-array leaves (vmap axes, tree_map results).
@@ -395,19 +392,6 @@ def _evaluate_segments(segments: list[Segment], valid: Bool[Array, "*batch"],
     return Config(jnp.where(bad, -1, circle), jnp.where(bad, jnp.nan, angle))
 
 
-def _check_num_samples(num_samples: int) -> None:
-    if not isinstance(num_samples, int | np.integer) or isinstance(num_samples, bool):
-        raise TypeError(f"num_samples must be an integer >= 2, got {num_samples!r}")
-    if num_samples < 2:
-        raise ValueError(f"num_samples must be >= 2, got {num_samples}")
-
-
-def _times(num_samples: int, dtype) -> Float[Array, " K"]:
-    """The sampling parameters t = k/(num_samples − 1), k = 0 … num_samples − 1."""
-    _check_num_samples(num_samples)
-    return jnp.linspace(0.0, 1.0, num_samples, dtype=dtype)
-
-
 def _evaluate(p: Plan, t: Float[Array, "*#batch K"]) -> Config:
     """:func:`_evaluate_segments` on the segments of a plan."""
     segments = [(p.circle[..., k, :], p.start[..., k, :], p.end[..., k, :])
@@ -417,7 +401,7 @@ def _evaluate(p: Plan, t: Float[Array, "*#batch K"]) -> Config:
 
 @jit(static_argnames=("num_samples",))
 def _sample_jit(p: Plan, num_samples: int) -> Config:
-    return _evaluate(p, _times(num_samples, p.start.dtype))
+    return _evaluate(p, times(num_samples, p.start.dtype))
 
 
 def _check_plan(p, name: str = "p") -> None:
@@ -442,7 +426,7 @@ def sample(p: Plan, num_samples: int = 129) -> Config:
         ValueError: ``num_samples < 2``.
     """
     _check_plan(p)
-    _check_num_samples(num_samples)
+    check_num_samples(num_samples)
     return _sample_jit(p, num_samples=int(num_samples))
 
 
@@ -508,7 +492,7 @@ def plan_paths(start: Config, goal: Config, num_samples: int = 129, n_circles: i
         ValueError: an invalid configuration (eagerly, with ``check``), ``num_samples < 2``,
             a bad ``n_circles`` or ``route``.
     """
-    _check_num_samples(num_samples)
+    check_num_samples(num_samples)
     start, goal, n_circles, route = _prepare(start, goal, n_circles, route, check)
     throw = _eager_throw(start, goal, n_circles, "plan_paths") if throw else False
     return _plan_paths_jit(start, goal, num_samples=int(num_samples), n_circles=n_circles,
@@ -516,7 +500,7 @@ def plan_paths(start: Config, goal: Config, num_samples: int = 129, n_circles: i
 
 
 def _plan_paths_impl(start, goal, num_samples, n_circles, route, throw=False):
-    t = _times(num_samples, start.angle.dtype)
+    t = times(num_samples, start.angle.dtype)
     segments, _, _, code = _segments(start, goal, n_circles, route)
     if throw:
         error_if(code, "plan_paths")
@@ -584,7 +568,7 @@ def plan_paths_chunked(start: Config, goal: Config, num_samples: int = 129, n_ci
         ValueError: an invalid configuration (with ``check``), a bad ``chunk``,
             ``num_samples``, ``n_circles`` or ``route``.
     """
-    _check_num_samples(num_samples)
+    check_num_samples(num_samples)
     chunk = default_chunk(num_samples) if chunk is None else chunk
     if not isinstance(chunk, int | np.integer) or isinstance(chunk, bool) or chunk < 1:
         raise ValueError(f"chunk must be a positive integer, got {chunk!r}")

@@ -16,7 +16,7 @@ from __future__ import annotations
 import jax.numpy as jnp
 
 from ._jit import is_concrete
-from ._space import Config, as_config, safe_divide, status, validate, vertex_distance
+from ._space import Config, as_config, below_one, safe_divide, status, validate, vertex_distance
 from ._status import Status
 from ._types import Array, Bool, Float
 
@@ -52,14 +52,9 @@ def _arms(cfg: Config) -> tuple[Array, Array, Array, Array, Array]:
     return alpha, beta, lam, a_first, b_first
 
 
-def _below_one(dtype) -> float:
-    """The largest float of ``dtype`` below 1."""
-    return float(1.0 - jnp.finfo(dtype).epsneg)
-
-
 def _side(dist, first, dtype):
     """θ from a distance to v and a side; a robot off v never rounds onto v from above."""
-    return jnp.where(first, dist, jnp.minimum(1.0 - dist, _below_one(dtype)))
+    return jnp.where(first, dist, jnp.minimum(1.0 - dist, below_one(dtype)))
 
 
 def homotopy_unchecked(cfg: Config, t) -> Config:

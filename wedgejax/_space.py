@@ -285,6 +285,11 @@ def common_float(*dtypes) -> np.dtype:
     return jax.dtypes.canonicalize_dtype(np.result_type(*(np.dtype(d) for d in dtypes)))
 
 
+def below_one(dtype) -> float:
+    """The largest float of ``dtype`` below 1."""
+    return float(1.0 - jnp.finfo(dtype).epsneg)
+
+
 def safe_divide(num, den, default: float = 0.0):
     """``num / den`` where ``den ≠ 0``, else ``default``; the double-where keeps the gradient
     finite (0) on the excluded branch."""

@@ -4,9 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from .._explain import DOMAIN_NAMES, describe_point
-from .._planner import STEP_NAMES
 from .._status import Status
+from .._steps import DOMAIN_NAMES, STEP_NAMES, describe_point
 from ._config import LETTERS
 from ._graph import graph
 

@@ -34,9 +34,9 @@ import jax.numpy as jnp
 import numpy as np
 
 from .._jit import is_concrete
-from .._planner import FINAL, FIRST, MAIN, PRELIMINARY, THIRD, _times
 from .._space import Config, common_float, safe_divide
-from .._status import Status
+from .._status import Status, error_if, raise_on_failure
+from .._steps import FINAL, FIRST, MAIN, PRELIMINARY, THIRD, check_num_samples, times
 from .._types import Array, Bool, Float, Int
 from ._circle import arc_segments
 from ._config import CYCLIC_ORDER, check_container, raise_invalid, status_k, validate_k
@@ -291,7 +291,7 @@ def sample_k(p: KPlan, num_samples: int = 129) -> Config:
     Raises:
         ValueError: if ``num_samples < 2``.
     """
-    t = jnp.broadcast_to(_times(num_samples, p.start.dtype), (*p.shape, num_samples))
+    t = jnp.broadcast_to(times(num_samples, p.start.dtype), (*p.shape, num_samples))
     return _evaluate(p, t)
 
 

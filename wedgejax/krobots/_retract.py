@@ -37,8 +37,7 @@ from __future__ import annotations
 
 import jax.numpy as jnp
 
-from .._retract import _below_one
-from .._space import Config, safe_divide, vertex_distance
+from .._space import Config, below_one, safe_divide, vertex_distance
 from .._types import Array, Float, Int
 from ._graph import graph, vertex_index
 
@@ -107,7 +106,7 @@ def edge_point(edge: Int[Array, "*batch"], s: Float[Array, "*batch"], n_circles:
 def wrap(lifted: Float[Array, "*batch k"], at_v: Array) -> Float[Array, "*batch k"]:
     """Lifted angles in [0, 1] to [0, 1): 1 is v only where ``at_v``; elsewhere a robot that
     rounds up to 1 stays at the largest float below 1."""
-    below_one = _below_one(lifted.dtype)
+    below_one = below_one(lifted.dtype)
     return jnp.where(lifted >= 1.0, jnp.where(at_v, 0.0, below_one), lifted).astype(
         lifted.dtype)
 

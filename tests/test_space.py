@@ -24,7 +24,7 @@ def test_config_is_a_pytree_and_parses():
     assert str(cfg) == "A=1:0.2,B=2:0.7"
 
 
-@pytest.mark.parametrize("text", ["A=1:0.2", "A=x:0.2,B=1:0.3", "A=1:abc,B=2:0.3", ""])
+@pytest.mark.parametrize("text", ["A=1:0.2,B", "A=x:0.2,B=1:0.3", "A=1:abc,B=2:0.3", ""])
 def test_parse_rejects_bad_text(text):
     with pytest.raises(ValueError, match="parse|number"):
         wj.Config.parse(text)
@@ -100,7 +100,7 @@ def test_validate_checks_container_dtype_and_shape():
     with pytest.raises(TypeError, match="float dtype"):
         wj.validate(wj.Config(jnp.array([0, 1]), jnp.array([0, 1])))
     with pytest.raises(ValueError, match="shape"):
-        wj.validate(wj.Config.of([0, 1, 2], [0.1, 0.2, 0.3]))
+        wj.validate(wj.Config.of([0, 1, 2], [0.1, 0.2, 0.3]), robots=2)
     with pytest.raises(ValueError, match="shape"):
         wj.validate(wj.Config(jnp.array([[0, 1]]), jnp.array([0.1, 0.2])))
     valid = wj.Config.of([[0, 1]] * 4, [[0.1, 0.2]] * 4)

@@ -1,14 +1,16 @@
-"""The physical space Γ = ∨ₙ S¹ and the configuration space X = C²(Γ).
+"""The physical space Γ = ∨ₙ S¹ and the configuration space X = Conf_k(Γ) of k robots.
 
-A point of Γ is ``(circle k, angle θ)`` with θ ∈ [0, 1) a fraction of a turn counterclockwise;
-θ = 0 is the vertex v shared by all circles and θ = 1/2 the pole p_k. A configuration is a pair
-of distinct points (robot A, robot B); X = Γ × Γ − Δ.
+A point of Γ is ``(circle c, angle θ)`` with θ ∈ [0, 1) a fraction of a turn counterclockwise;
+θ = 0 is the vertex v shared by all circles and θ = 1/2 the pole p_c. A configuration is a
+tuple of k pairwise distinct points (robots A, B, C, …); for the paper's two robots
+X = Γ × Γ − Δ. The last axis of every array of a :class:`Config` is the robot axis.
 """
 
 from __future__ import annotations
 
 import dataclasses
 import re
+import string
 import typing
 from typing import Any
 
@@ -30,6 +32,7 @@ __all__ = [
     "linear_min_separation",
     "status",
     "validate",
+    "robot_pairs",
 ]
 
 
@@ -39,6 +42,9 @@ _DTYPE_SENTINEL = int(np.iinfo(np.int32).min)
 
 _FLOAT16 = (np.dtype(np.float16), np.dtype(jnp.bfloat16))
 
+LETTERS = string.ascii_uppercase
+"""Robot letters in text: robot ``i`` is ``LETTERS[i]`` (at most 26 robots in text)."""
+
 
 # Not checked by jaxtyping's import hook: JAX rebuilds this pytree through __init__ with
 # non-array leaves (vmap axes, tree_map results), and a wrong dtype must reach the checks.
@@ -46,15 +52,15 @@ _FLOAT16 = (np.dtype(np.float16), np.dtype(jnp.bfloat16))
 @jax.tree_util.register_dataclass
 @dataclasses.dataclass(frozen=True)
 class Config:
-    """A batch of configurations P = (a, b) ∈ X.
+    """A batch of configurations of k robots, P = (a, b, …) ∈ X (k = 2 for the paper).
 
     Angles are fractions of a turn: θ ∈ [0, 1), counterclockwise, θ = 0 the vertex v and
     θ = ½ the pole. Circles are numbered from 0 in arrays and from 1 in text
-    (``"A=1:0.2,B=2:0.7"``, :meth:`Config.parse`).
+    (``"A=1:0.2,B=2:0.7"``, ``"A=1:0.2,B=2:0.7,C=3:0.5"``, :meth:`Config.parse`).
 
     Attributes:
-        circle: int ``(*batch, 2)``, circle index (0-based) of robots A and B.
-        angle: float ``(*batch, 2)``, angle θ ∈ [0, 1) of robots A and B.
+        circle: int ``(*batch, k)``, circle index (0-based) of robots A, B, C, ….
+        angle: float ``(*batch, k)``, angle θ ∈ [0, 1) of robots A, B, C, ….
 
     Build one from array-likes with :meth:`Config.of`, or from text with :meth:`Config.parse`.
     Every public function checks a Config argument the same way (:func:`as_config`): circles
@@ -84,8 +90,7 @@ class Config:
         Raises:
             TypeError: a float, bool or object circle array, an integer, bool or complex angle
                 array, or a ``dtype`` that is not a float of at least 32 bits.
-            ValueError: shapes that are not both ``(*batch, k)`` with k ≥ 1 (the two-robot
-                functions then require k = 2).
+            ValueError: shapes that are not both ``(*batch, k)`` with k ≥ 1.
         """
         if dtype is not None and (not jnp.issubdtype(dtype, jnp.floating)
                                   or np.dtype(dtype).itemsize < 4):
@@ -97,20 +102,23 @@ class Config:
         return as_config(cls(_as_array(circle), angles), "cfg", robots=None)
 
     @classmethod
-    def parse(cls, text: str, n_circles: int | None = None) -> Config:
-        """Parse ``"A=1:0.20,B=2:0.70"``: circles numbered from 1, angles fractions of a turn.
+    def parse(cls, text: str, n_circles: int | None = None, robots: int | None = None
+              ) -> Config:
+        """Parse ``"A=1:0.20,B=2:0.70"`` or ``"A=1:0.2,B=2:0.7,C=3:0.5"``: k robots lettered
+        A, B, C, … in order, circles numbered from 1, angles fractions of a turn.
 
         Args:
-            text: ``A=<circle>:<angle>,B=<circle>:<angle>``, spaces allowed.
+            text: ``A=<circle>:<angle>,B=<circle>:<angle>,…``, spaces allowed.
             n_circles: if given, circles must be 1 … ``n_circles``.
+            robots: if given, the number of robots k the text must have.
 
         Returns:
-            An unbatched Config (circles 0-based).
+            An unbatched Config of shape ``(k,)`` (circles 0-based).
 
         Raises:
             ValueError: text that does not match, with a message saying what to change.
         """
-        return _parse(cls, text, n_circles)
+        return _parse(cls, text, n_circles, robots)
 
     @property
     def shape(self) -> tuple[int, ...]:
@@ -129,43 +137,63 @@ class Config:
         return _text(np.asarray(self.circle), np.asarray(self.angle))
 
 
-_EXAMPLE = "e.g. 'A=1:0.20,B=2:0.70' (circles numbered from 1, angles in fractions of a turn)"
-_POINT = r"\s*([A-Za-z])\s*=\s*([^:,\s]*)\s*:\s*([^,\s]*)\s*"
+_EXAMPLE = ("e.g. 'A=1:0.20,B=2:0.70' or 'A=1:0.2,B=2:0.7,C=3:0.5' (robots lettered A, B, "
+            "C, … in order, circles numbered from 1, angles in fractions of a turn)")
+_POINT = re.compile(r"\s*([A-Za-z])\s*=\s*([^:,\s]*)\s*:\s*([^,\s]*)\s*")
 
 
-def _parse(cls, text: str, n_circles: int | None) -> Config:
+def _parse(cls, text: str, n_circles: int | None, robots: int | None) -> Config:
     """:meth:`Config.parse` with one specific message per kind of mistake."""
-    match = re.fullmatch(f"{_POINT},{_POINT}", text)
-    if match is None:
-        raise ValueError(f"cannot parse configuration {text!r}: expected "
-                         f"'A=<circle>:<angle>,B=<circle>:<angle>', {_EXAMPLE}")
-    ra, ca, ta, rb, cb, tb = match.groups()
-    if (ra, rb) == ("B", "A"):
-        raise ValueError(f"in {text!r} robot B comes first: write robot A first, "
-                         f"'A={ca if ra == 'A' else cb}:…,B=…'")
-    if (ra.upper(), rb.upper()) == ("A", "B") and (ra, rb) != ("A", "B"):
-        raise ValueError(f"in {text!r} write the robot names in capitals: 'A=…,B=…'")
-    if (ra, rb) != ("A", "B"):
-        raise ValueError(f"in {text!r} the robots are named {ra!r} and {rb!r}; "
-                         f"expected 'A=…,B=…', {_EXAMPLE}")
+    items = text.split(",")
+    found = [_POINT.fullmatch(item) for item in items]
+    if any(m is None for m in found) or len(items) > len(LETTERS):
+        first = next((i for i, m in enumerate(found) if m is None), len(LETTERS))
+        raise ValueError(f"cannot parse configuration {text!r} at item {first + 1}: expected "
+                         f"'A=<circle>:<angle>,B=<circle>:<angle>,…', {_EXAMPLE}")
+    groups = [m.groups() for m in found if m is not None]
+    _check_letters(text, [g[0] for g in groups])
+    if robots is not None and len(groups) != robots:
+        raise ValueError(f"{text!r} has {len(groups)} robot{'s' * (len(groups) != 1)}, "
+                         f"expected {robots}")
     circles, angles = [], []
-    for robot, c, t in (("A", ca, ta), ("B", cb, tb)):
-        if not re.fullmatch(r"\+?\d+", c):
-            raise ValueError(f"circle of robot {robot} in {text!r} must be a whole number "
-                             f"≥ 1, got {c!r}; {_EXAMPLE}")
-        k = int(c)
-        if k < 1 or (n_circles is not None and k > n_circles):
-            top = f"{n_circles}" if n_circles is not None else "n"
-            raise ValueError(f"circle of robot {robot} in {text!r} must be 1 … {top} "
-                             f"(circles are numbered from 1), got {c}")
+    for robot, c, t in groups:
+        circles.append(_parse_circle(text, robot, c, n_circles))
         try:
-            theta = float(t)
+            angles.append(float(t))
         except ValueError:
             raise ValueError(f"angle of robot {robot} in {text!r} must be a number, got "
                              f"{t!r}; {_EXAMPLE}") from None
-        circles.append(min(k - 1, _INT32_MAX))
-        angles.append(theta)
     return cls.of(circles, angles)
+
+
+def _check_letters(text: str, letters: list[str]) -> None:
+    """The robots must be lettered A, B, C, … in order, in capitals."""
+    expected = list(LETTERS[:len(letters)])
+    if letters == expected:
+        return
+    upper = [x.upper() for x in letters]
+    if upper == expected:
+        raise ValueError(f"in {text!r} write the robot names in capitals: "
+                         f"'{'=…,'.join(expected)}=…'")
+    if sorted(upper) == expected:
+        raise ValueError(f"in {text!r} robot {letters[0]} comes first: write robot A first, "
+                         f"then the others in order, '{'=…,'.join(expected)}=…'")
+    i = next(i for i, (a, b) in enumerate(zip(letters, expected, strict=True)) if a != b)
+    raise ValueError(f"in {text!r} item {i + 1} names robot {letters[i]!r}; expected "
+                     f"'{expected[i]}=<circle>:<angle>', {_EXAMPLE}")
+
+
+def _parse_circle(text: str, robot: str, c: str, n_circles: int | None) -> int:
+    """The 0-based circle of ``robot`` from its 1-based text ``c`` (clipped to int32)."""
+    if not re.fullmatch(r"\+?\d+", c):
+        raise ValueError(f"circle of robot {robot} in {text!r} must be a whole number "
+                         f"≥ 1, got {c!r}; {_EXAMPLE}")
+    k = int(c)
+    if k < 1 or (n_circles is not None and k > n_circles):
+        top = f"{n_circles}" if n_circles is not None else "n"
+        raise ValueError(f"circle of robot {robot} in {text!r} must be 1 … {top} "
+                         f"(circles are numbered from 1), got {c}")
+    return min(k - 1, _INT32_MAX)
 
 
 def _number(x: float | np.floating, digits: int = 6) -> str:
@@ -174,9 +202,12 @@ def _number(x: float | np.floating, digits: int = 6) -> str:
 
 
 def _text(circle, angle, digits: int = 6) -> str:
-    """One configuration as ``A=c:θ,B=c:θ`` text, circles numbered from 1 (:meth:`Config.parse`)."""
-    (ca, cb), (ta, tb) = circle, angle
-    return f"A={int(ca) + 1}:{_number(ta, digits)},B={int(cb) + 1}:{_number(tb, digits)}"
+    """One configuration as ``A=c:θ,B=c:θ,…`` text, circles numbered from 1
+    (:meth:`Config.parse`); more than 26 robots have no letters and print as arrays."""
+    if len(circle) > len(LETTERS):
+        return f"Config(circle={np.asarray(circle).tolist()}, angle={np.asarray(angle).tolist()})"
+    return ",".join(f"{LETTERS[i]}={int(c) + 1}:{_number(t, digits)}"
+                    for i, (c, t) in enumerate(zip(circle, angle, strict=True)))
 
 
 def _as_array(x: Any, python_float: bool = False) -> Any:
@@ -329,11 +360,21 @@ def gamma_distance(circle1: Int[Numeric, "*#b"], angle1: Float[Numeric, "*#b"],
     return jnp.where(circle1 == circle2, same, vertex_distance(angle1) + vertex_distance(angle2))
 
 
+def robot_pairs(k: int) -> np.ndarray:
+    """The k(k − 1)/2 pairs i < j of k robots, as an int32 array ``(P, 2)``."""
+    return np.stack(np.triu_indices(k, 1), -1).astype(np.int32)
+
+
+def _by_pairs(x, pairs: np.ndarray):
+    """``x[..., k]`` → ``x[..., P, 2]``: the entries of every pair of robots."""
+    return x[..., pairs]
+
+
 def config_distance(p: Config, q: Config) -> Scalar:
-    """Distance on X: the larger of the two robots' geodesic distances (product sup metric).
+    """Distance on X: the largest of the robots' geodesic distances (product sup metric).
 
     Args:
-        p: configurations ``(*batch, 2)``.
+        p: configurations ``(*batch, k)``.
         q: configurations broadcast against ``p``.
 
     Returns:
@@ -344,20 +385,33 @@ def config_distance(p: Config, q: Config) -> Scalar:
 
 
 def separation(cfg: Config) -> Scalar:
-    """Geodesic distance between robot A and robot B (0 exactly at a collision).
+    """The least geodesic distance between two robots (0 exactly at a collision).
+
+    For two robots the distance between A and B; for k robots the minimum over the k(k − 1)/2
+    pairs; +∞ for one robot (no pair).
 
     Args:
-        cfg: configurations ``(*batch, 2)``.
+        cfg: configurations ``(*batch, k)``.
 
     Returns:
         float ``(*batch,)``.
     """
+    k = np.shape(cfg.angle)[-1]
+    if k != 2:
+        pairs = robot_pairs(k)
+        if not len(pairs):
+            return jnp.full(np.shape(cfg.angle)[:-1], jnp.inf, jnp.result_type(cfg.angle))
+        pair = Config(_by_pairs(cfg.circle, pairs), _by_pairs(cfg.angle, pairs))
+        return jnp.min(separation(pair), axis=-1)
     return gamma_distance(cfg.circle[..., 0], cfg.angle[..., 0],
                           cfg.circle[..., 1], cfg.angle[..., 1])
 
 
 def linear_min_separation(circle: Circles, start: Angles, end: Angles) -> Scalar:
-    """Exact minimum separation of A and B while each moves linearly in θ on its circle.
+    """Exact minimum separation of the robots while each moves linearly in θ on its circle.
+
+    For k ≠ 2 robots the minimum over every pair of the two-robot value below (+∞ for one
+    robot).
 
     Each robot goes from ``start`` to ``end`` (angles in [0, 1], not crossing v inside the move;
     θ = 1 is v reached from above), both at proportional speed. On different circles the
@@ -366,13 +420,20 @@ def linear_min_separation(circle: Circles, start: Angles, end: Angles) -> Scalar
     iff that function crosses an integer and is otherwise smallest at an end.
 
     Args:
-        circle: circles of A and B during the move ``(*batch, 2)``.
-        start: angles at the start ``(*batch, 2)``.
-        end: angles at the end ``(*batch, 2)``.
+        circle: circles of the robots during the move ``(*batch, k)``.
+        start: angles at the start ``(*batch, k)``.
+        end: angles at the end ``(*batch, k)``.
 
     Returns:
         float ``(*batch,)``, 0 where the move collides.
     """
+    k = np.shape(start)[-1]
+    if k != 2:
+        pairs = robot_pairs(k)
+        if not len(pairs):
+            return jnp.full(np.shape(start)[:-1], jnp.inf, jnp.result_type(start))
+        return jnp.min(linear_min_separation(*(_by_pairs(x, pairs) for x in (circle, start, end))),
+                       axis=-1)
     ends = jnp.minimum(
         gamma_distance(circle[..., 0], start[..., 0], circle[..., 1], start[..., 1]),
         gamma_distance(circle[..., 0], end[..., 0], circle[..., 1], end[..., 1]),
@@ -386,10 +447,10 @@ def linear_min_separation(circle: Circles, start: Angles, end: Angles) -> Scalar
 
 
 def collides(cfg: Config) -> Array:
-    """True where A and B occupy the same point of Γ (the diagonal Δ removed from Γ × Γ).
+    """True where two robots occupy the same point of Γ (the fat diagonal removed from Γᵏ).
 
     Args:
-        cfg: configurations ``(*batch, 2)``.
+        cfg: configurations ``(*batch, k)``.
 
     Returns:
         bool ``(*batch,)``.
@@ -401,10 +462,11 @@ def status(cfg: Config, n_circles: int | None = 3) -> Int[Array, "*batch"]:
     """Per-configuration :class:`Status` code (0 = valid); traceable, usable inside ``jit``.
 
     The first failing check wins, in the order dtype, NaN, angle range, circle range,
-    collision. Circles may have any integer dtype (compared without a cast).
+    collision (any two of the k robots at one point). Circles may have any integer dtype
+    (compared without a cast).
 
     Args:
-        cfg: configurations ``(*batch, 2)``.
+        cfg: configurations ``(*batch, k)``, k ≥ 1.
         n_circles: circles must be 0 … ``n_circles`` − 1; ``None`` checks only that they are
             ≥ 0.
 
@@ -413,15 +475,15 @@ def status(cfg: Config, n_circles: int | None = 3) -> Int[Array, "*batch"]:
 
     Raises:
         TypeError: ``cfg`` is not a Config.
-        ValueError: shapes that are not both ``(*batch, 2)`` (shapes are static, so this is
+        ValueError: shapes that are not both ``(*batch, k)`` (shapes are static, so this is
             raised under ``jit`` too).
     """
     if not isinstance(cfg, Config):
         raise TypeError(f"cfg must be a wedgejax.Config, got {type(cfg).__name__}")
     angle, circle = _as_array(cfg.angle), _as_array(cfg.circle)
-    if np.ndim(angle) < 1 or np.shape(angle)[-1] != 2 or np.shape(circle) != np.shape(angle):
-        raise ValueError(f"cfg.circle and cfg.angle must both have shape (..., 2) (robots A, "
-                         f"B), got {np.shape(circle)} and {np.shape(angle)}")
+    if np.ndim(angle) < 1 or np.shape(angle)[-1] < 1 or np.shape(circle) != np.shape(angle):
+        raise ValueError(f"cfg.circle and cfg.angle must both have shape (..., k) with k >= 1 "
+                         f"robots, got {np.shape(circle)} and {np.shape(angle)}")
     if not (jnp.issubdtype(circle.dtype, jnp.integer)
             and jnp.issubdtype(angle.dtype, jnp.floating)):
         return jnp.full(np.shape(angle)[:-1], Status.DTYPE, jnp.int32)
@@ -443,17 +505,19 @@ def status(cfg: Config, n_circles: int | None = 3) -> Int[Array, "*batch"]:
 _status_jit = jax.jit(status, static_argnames="n_circles")
 
 
-def validate(cfg: Config, n_circles: int | None = 3, name: str = "cfg") -> Config:
+def validate(cfg: Config, n_circles: int | None = 3, name: str = "cfg",
+             robots: int | None = None) -> Config:
     """Check ``cfg`` eagerly and return it converted (:func:`as_config`).
 
     Checks the container, shapes and dtypes (:func:`as_config`), then every configuration
     (:func:`status`); the message names the first bad batch index, the reason and the entry,
-    with circles numbered from 1 as in ``A=c:θ`` text.
+    with circles numbered from 1 as in ``A=c:θ,B=c:θ,…`` text.
 
     Args:
-        cfg: configurations ``(*batch, 2)``.
+        cfg: configurations ``(*batch, k)``.
         n_circles: number of circles (``None``: circles only need to be ≥ 0).
         name: the argument's name in messages.
+        robots: the number of robots k required (``None``: any k ≥ 1).
 
     Returns:
         ``cfg`` with int32 circles and float angles.
@@ -463,7 +527,7 @@ def validate(cfg: Config, n_circles: int | None = 3, name: str = "cfg") -> Confi
         ValueError: wrong shapes, or an invalid configuration.
     """
     raw_circle = _as_array(getattr(cfg, "circle", None))
-    cfg = as_config(cfg, name)
+    cfg = as_config(cfg, name, robots=robots)
     codes = np.asarray(_status_jit(cfg, n_circles=None if n_circles is None else int(n_circles)))
     bad = np.argwhere(codes != Status.OK)
     if len(bad):
@@ -486,7 +550,6 @@ def _invalid_message(cfg, raw_circle, codes, index, name, n_circles, count) -> s
         reason += "; move one robot (a different angle, or a different circle off the vertex)"
     elif code == Status.ANGLE_RANGE:
         reason += "; reduce the angle mod 1 (1.25 turns is 0.25)"
-    detail = (f"the entry is A={int(circle[0]) + 1}:{_number(angle[0])},"
-              f"B={int(circle[1]) + 1}:{_number(angle[1])} (circles numbered from 1)")
+    detail = f"the entry is {_text(circle, angle)} (circles numbered from 1)"
     more = f" ({count} invalid in total)" if count > 1 else ""
     return f"invalid configuration {where}: {reason}; {detail}{more}"

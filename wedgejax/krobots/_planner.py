@@ -210,7 +210,7 @@ def _raise_components(p: KPlan, start: Config, goal: Config) -> None:
     if len(bad):
         index = tuple(int(i) for i in bad[0])
         try:
-            raise_invalid(goal, index, CYCLIC_ORDER, p.n_circles, "goal", len(bad))
+            raise_invalid(goal, index, CYCLIC_ORDER, "goal", len(bad))
         except ValueError as error:
             raise ValueError(f"{error}; the start's cyclic order differs (start[{index}])"
                              ) from None

@@ -1,7 +1,8 @@
 """The plan in words, as in the paper's algorithm in the physical space (paper s.6.2).
 
 Circles are numbered from 1 and angles are fractions of a turn, printed with 6 significant
-digits, or more where 6 would make a move's two ends read alike.
+digits, or more where 6 would make a move's two ends read alike. A k-robot plan
+(:class:`~wedgejax.krobots.KPlan`) is worded by :func:`~wedgejax.krobots.explain_k`.
 """
 
 from __future__ import annotations
@@ -12,6 +13,8 @@ from ._network import network
 from ._planner import Plan
 from ._status import Status, message
 from ._steps import DOMAIN_NAMES, STEP_NAMES, describe_point
+from .krobots._explain import explain_k
+from .krobots._planner import KPlan
 
 __all__ = ["explain", "describe_point", "DOMAIN_NAMES"]
 
@@ -39,24 +42,29 @@ def _move(step: int, circle, start, end) -> str | None:
     return f"{STEP_NAMES[step]} step: " + " while ".join(parts) if parts else None
 
 
-def explain(p: Plan) -> list[str]:
+def explain(p: Plan | KPlan) -> list[str]:
     """One sentence per moving segment of a single (unbatched) plan, numbered by step.
 
     For n ≥ 2 a first line names the states of r(P_i), r(P_f) and their chain nodes. A plan
     in which nothing moves ends with the line "the robots stay where they are (P_i = P_f)".
+    A k-robot plan is :func:`~wedgejax.krobots.explain_k`: a first line with its domain and
+    the vertices u_i, u_f of G, then every robot's move, numbered, step by step.
 
     Args:
-        p: a plan of batch shape ``()``.
+        p: a :class:`Plan` or a :class:`~wedgejax.krobots.KPlan` of batch shape ``()``.
 
     Returns:
-        The sentences, circles numbered from 1.
+        The sentences, circles numbered from 1, robots lettered A, B, C, ….
 
     Raises:
-        TypeError: ``p`` is not a Plan.
+        TypeError: ``p`` is neither a Plan nor a KPlan.
         ValueError: a batched plan, or an invalid one (its status message).
     """
+    if isinstance(p, KPlan):
+        return explain_k(p)
     if not isinstance(p, Plan):
-        raise TypeError(f"explain takes a wedgejax.Plan, got {type(p).__name__}")
+        raise TypeError(f"explain takes a wedgejax.Plan or a wedgejax.krobots.KPlan, got "
+                        f"{type(p).__name__}")
     if p.shape:
         raise ValueError(f"explain takes a single plan; index the batch first (shape {p.shape})")
     code = int(p.status)

@@ -17,6 +17,10 @@ Within a segment each robot moves linearly in θ on one circle without crossing 
 separation along it is checked analytically; a robot changes circle only at v (between
 segments). The path is parametrized by travelled length (|Δθ_A| + |Δθ_B| summed over segments).
 
+Every entry point takes k robots, read from the last axis of its Configs (a static shape):
+k = 2 is the paper's planner below; any other k is the k-robot planner of
+:mod:`wedgejax.krobots` (a :class:`~wedgejax.krobots.KPlan`), which has no ``route`` option.
+
 For one circle (n = 1, X ≃ S¹, TC = 2) the main step is the paper-free two-rule planner on the
 connecting circle D(1): the shorter way round when r(P_i), r(P_f) are not antipodal on D(1)
 (domain 0, open), counterclockwise by half a turn when they are (domain 1, closed; antipodal up
@@ -40,10 +44,21 @@ from ._jit import is_concrete, jit
 from ._network import CROSS, DIAGONAL, NODE, ROUTES, classify, network, route_moves
 from ._retract import retract_unchecked as retract
 from ._retract import same_circle
-from ._space import Config, as_config, as_float, common_float, safe_divide, status, validate
+from ._space import (
+    Config,
+    as_config,
+    as_float,
+    common_float,
+    count_robots,
+    safe_divide,
+    status,
+    validate,
+)
 from ._status import Status, error_if, raise_on_failure
 from ._steps import FINAL, FIRST, MAIN, PRELIMINARY, STEP_NAMES, THIRD, check_num_samples, times
 from ._types import Array, Bool, Float, Int, no_type_check
+from .krobots._planner import KPlan, domain_k, is_vertex_k, path_at_k, plan_k, plan_paths_k, sample_k
+from .krobots._planner import _prepare as _prepare_k
 
 __all__ = [
     "Plan", "plan", "sample", "path_at", "plan_paths", "plan_paths_chunked", "default_chunk",
@@ -135,11 +150,27 @@ def _check_static(n_circles: int, route: str | None) -> str:
     return route
 
 
+def _two_robots(route: str | None, **configs) -> bool:
+    """Whether the Configs hold the paper's two robots (else k robots, which take no route)."""
+    k = count_robots(**configs)
+    if k != 2 and route is not None:
+        raise ValueError(f"route={route!r} applies to two robots only (the routes of the "
+                         f"paper's network N); {k} robots follow the fixed routes of the graph "
+                         f"G of wedgejax.krobots: leave route out")
+    return k == 2
+
+
+def _k_configs(**configs) -> list[Config]:
+    """k-robot Config arguments through the one check (:func:`~wedgejax._space.as_config`)."""
+    return [as_config(cfg, name, robots=None) for name, cfg in configs.items()]
+
+
 def _prepare(start, goal, n_circles, route, check):
-    """Shared front of the public entry points: static checks, eager validation, broadcast."""
+    """Shared front of the two-robot entry points: static checks, eager validation,
+    broadcast."""
     route = _check_static(n_circles, route)
     if check and is_concrete(start, goal):
-        start, goal = validate(start, n_circles, "start"), validate(goal, n_circles, "goal")
+        start, goal = validate(start, n_circles, "start", 2), validate(goal, n_circles, "goal", 2)
     else:
         start, goal = as_config(start, "start"), as_config(goal, "goal")
     batch = jnp.broadcast_shapes(start.shape, goal.shape)
@@ -304,19 +335,20 @@ _plan_jit = jit(_plan_impl, static_argnames=("n_circles", "route", "throw"))
 
 
 def plan(start: Config, goal: Config, n_circles: int = 3, route: str | None = None, *,
-         check: bool = True, throw: bool = False) -> Plan:
-    """Plan collision-free paths from ``start`` to ``goal`` (batched, jit-compiled).
+         check: bool = True, throw: bool = False) -> Plan | KPlan:
+    """Plan collision-free paths of k robots from ``start`` to ``goal`` (batched, jit-compiled).
 
     Angles are fractions of a turn (θ ∈ [0, 1), θ = 0 the vertex, θ = ½ the pole); circles are
     0-based indices. The path retracts P_i onto the network, moves to a node, follows the
-    route to the node of P_f and reverses P_f's first two steps.
+    route to the node of P_f and reverses P_f's first two steps. For k ≠ 2 robots this is
+    :func:`~wedgejax.krobots.plan_k` (the graph G instead of N).
 
     Args:
-        start: configurations P_i ``(*batch_i, 2)``.
-        goal: configurations P_f ``(*batch_f, 2)``; the batch shapes broadcast together.
+        start: configurations P_i ``(*batch_i, k)``; k (static) from the last axis, k ≥ 1.
+        goal: configurations P_f ``(*batch_f, k)``; the batch shapes broadcast together.
         n_circles: number of circles of the wedge (static), ≥ 1.
         route: route policy between nodes, ``"zigzag"`` or ``"shortest"`` (static); default
-            :func:`default_route`.
+            :func:`default_route`. Two robots only.
         check: validate concrete inputs eagerly. Under ``jit``/``vmap`` inputs are traced and
             an invalid pair instead gives a plan with ``status != 0`` and NaN angles.
         throw: also raise at run time, inside ``jit`` too, when some pair is invalid
@@ -324,16 +356,21 @@ def plan(start: Config, goal: Config, n_circles: int = 3, route: str | None = No
             error carrying the message).
 
     Returns:
-        A :class:`Plan` of batch shape ``broadcast(batch_i, batch_f)`` with ``S`` segments
-        (``S = 15`` for the zigzag with n = 3); ``plan.status`` holds a :class:`Status` code
-        per pair.
+        For k = 2 a :class:`Plan` of batch shape ``broadcast(batch_i, batch_f)`` with ``S``
+        segments (``S = 15`` for the zigzag with n = 3), otherwise a
+        :class:`~wedgejax.krobots.KPlan`; ``plan.status`` holds a :class:`Status` code per
+        pair.
 
     Raises:
         TypeError: an argument that is not a Config, or a wrong dtype (circles must be
             integers, angles floats).
         ValueError: (eagerly, with ``check``) an invalid configuration, naming its batch
-            index; a bad ``n_circles`` or ``route``; shapes that do not broadcast.
+            index; a bad ``n_circles`` or ``route``; a ``route`` for k ≠ 2; start and goal
+            with different k; shapes that do not broadcast.
     """
+    if not _two_robots(route, start=start, goal=goal):
+        start, goal = _k_configs(start=start, goal=goal)
+        return plan_k(start, goal, n_circles, check=check, throw=throw)
     start, goal, n_circles, route = _prepare(start, goal, n_circles, route, check)
     throw = _eager_throw(start, goal, n_circles, "plan") if throw else False
     return _plan_jit(start, goal, n_circles=n_circles, route=route, throw=throw)
@@ -405,28 +442,31 @@ def _sample_jit(p: Plan, num_samples: int) -> Config:
 
 
 def _check_plan(p, name: str = "p") -> None:
-    if not isinstance(p, Plan):
-        raise TypeError(f"{name} must be a wedgejax.Plan (from wedgejax.plan), got "
-                        f"{type(p).__name__}")
+    if not isinstance(p, Plan | KPlan):
+        raise TypeError(f"{name} must be a wedgejax.Plan or a wedgejax.krobots.KPlan (from "
+                        f"wedgejax.plan), got {type(p).__name__}")
 
 
-def sample(p: Plan, num_samples: int = 129) -> Config:
-    """Sample each path at t = k/(num_samples − 1), t ∈ [0, 1] by travelled length.
+def sample(p: Plan | KPlan, num_samples: int = 129) -> Config:
+    """Sample each path at t = j/(num_samples − 1), t ∈ [0, 1] by travelled length.
 
     Args:
-        p: plans of batch shape ``(*batch,)`` (from :func:`plan`).
+        p: plans of batch shape ``(*batch,)`` (from :func:`plan`): a :class:`Plan` of two
+            robots or a :class:`~wedgejax.krobots.KPlan` of k (:func:`~wedgejax.krobots.sample_k`).
         num_samples: samples per path K ≥ 2 (static).
 
     Returns:
-        Config ``(*batch, K, 2)``; a path of length 0 is constant. An invalid plan gives NaN
+        Config ``(*batch, K, k)``; a path of length 0 is constant. An invalid plan gives NaN
         angles and circle −1.
 
     Raises:
-        TypeError: ``p`` is not a Plan.
+        TypeError: ``p`` is neither a Plan nor a KPlan.
         ValueError: ``num_samples < 2``.
     """
     _check_plan(p)
     check_num_samples(num_samples)
+    if isinstance(p, KPlan):
+        return sample_k(p, num_samples=int(num_samples))
     return _sample_jit(p, num_samples=int(num_samples))
 
 
@@ -439,21 +479,23 @@ def _path_at_jit(p: Plan, t) -> Config:
                                                                      c.angle[..., 0, :]))
 
 
-def path_at(p: Plan, t: Float[Array, "*batch"] | float) -> Config:
+def path_at(p: Plan | KPlan, t: Float[Array, "*batch"] | float) -> Config:
     """The path's position at parameter ``t`` ∈ [0, 1] of travelled length.
 
-    Differentiable in ``t`` and in the plan's angles.
+    Differentiable in ``t`` and in the plan's angles. At the sample times it gives what
+    :func:`sample` gives; t = 0 and t = 1 are P_i and P_f exactly.
 
     Args:
-        p: plans of batch shape ``(*batch,)``.
+        p: plans of batch shape ``(*batch,)``: a :class:`Plan` or a
+            :class:`~wedgejax.krobots.KPlan` (:func:`~wedgejax.krobots.path_at_k`).
         t: parameters, broadcast against ``(*batch,)``; Python numbers or a float array.
 
     Returns:
-        Config ``(*batch, 2)``. Where ``t`` is NaN or outside [0, 1] (under ``jit``, where
+        Config ``(*batch, k)``. Where ``t`` is NaN or outside [0, 1] (under ``jit``, where
         nothing can raise) or the plan is invalid: NaN angles and circle −1.
 
     Raises:
-        TypeError: ``p`` is not a Plan, or ``t`` is not a float.
+        TypeError: ``p`` is neither a Plan nor a KPlan, or ``t`` is not a float.
         ValueError: (eagerly) ``t`` NaN or outside [0, 1], or not broadcastable.
     """
     _check_plan(p)
@@ -465,34 +507,40 @@ def path_at(p: Plan, t: Float[Array, "*batch"] | float) -> Config:
             first = values.reshape(-1)[np.flatnonzero(bad.reshape(-1))[0]]
             raise ValueError(f"t must be in [0, 1] (the fraction of the path's length), got "
                              f"{first:.6g}")
-    return _path_at_jit(p, t)
+    return path_at_k(p, t) if isinstance(p, KPlan) else _path_at_jit(p, t)
 
 
 def plan_paths(start: Config, goal: Config, num_samples: int = 129, n_circles: int = 3,
                route: str | None = None, *, check: bool = True, throw: bool = False
                ) -> Config:
-    """The planned paths sampled at t = k/(num_samples − 1), in one kernel.
+    """The planned paths of k robots sampled at t = j/(num_samples − 1), in one kernel.
 
-    Equal to ``sample(plan(start, goal, …), num_samples)``.
+    Equal to ``sample(plan(start, goal, …), num_samples)``; for k ≠ 2 robots
+    :func:`~wedgejax.krobots.plan_paths_k`.
 
     Args:
-        start: configurations P_i ``(*batch_i, 2)``.
-        goal: configurations P_f ``(*batch_f, 2)``, broadcast against ``start``.
+        start: configurations P_i ``(*batch_i, k)``; k (static) from the last axis.
+        goal: configurations P_f ``(*batch_f, k)``, broadcast against ``start``.
         num_samples: samples per path K ≥ 2 (static).
         n_circles: number of circles (static).
-        route: ``"zigzag"`` or ``"shortest"`` (static); default :func:`default_route`.
+        route: ``"zigzag"`` or ``"shortest"`` (static); default :func:`default_route`. Two
+            robots only.
         check: validate concrete inputs eagerly (as :func:`plan`).
         throw: raise at run time, inside ``jit`` too, when some pair is invalid.
 
     Returns:
-        Config ``(*batch, K, 2)``; an invalid pair gives NaN angles and circle −1.
+        Config ``(*batch, K, k)``; an invalid pair gives NaN angles and circle −1.
 
     Raises:
         TypeError: a wrong argument type or dtype.
         ValueError: an invalid configuration (eagerly, with ``check``), ``num_samples < 2``,
-            a bad ``n_circles`` or ``route``.
+            a bad ``n_circles`` or ``route``, a ``route`` for k ≠ 2, start and goal with
+            different k.
     """
     check_num_samples(num_samples)
+    if not _two_robots(route, start=start, goal=goal):
+        start, goal = _k_configs(start=start, goal=goal)
+        return plan_paths_k(start, goal, int(num_samples), n_circles, check=check, throw=throw)
     start, goal, n_circles, route = _prepare(start, goal, n_circles, route, check)
     throw = _eager_throw(start, goal, n_circles, "plan_paths") if throw else False
     return _plan_paths_jit(start, goal, num_samples=int(num_samples), n_circles=n_circles,
@@ -541,7 +589,7 @@ def plan_paths_chunked(start: Config, goal: Config, num_samples: int = 129, n_ci
                        ) -> Iterator[Config]:
     """:func:`plan_paths` over a large batch, one chunk at a time, in bounded memory.
 
-    Yields NumPy-backed Configs ``(n, num_samples, 2)`` for consecutive chunks of the flattened
+    Yields NumPy-backed Configs ``(n, num_samples, k)`` for consecutive chunks of the flattened
     batch (``n = chunk``, default :func:`default_chunk`, but for the last one). Every chunk
     runs the same compiled kernel (the last one is padded), which writes into the donated
     output buffers of the chunk before the previous one: no fresh memory is paged in per chunk,
@@ -549,33 +597,44 @@ def plan_paths_chunked(start: Config, goal: Config, num_samples: int = 129, n_ci
     planned by one plain call). Results equal :func:`plan_paths`.
     A yielded Config is overwritten two chunks later unless it is still referenced then (its
     buffers are then kept and new ones are allocated); copy it (``np.array``) to keep it
-    without holding up the reuse.
+    without holding up the reuse. For k ≠ 2 robots each chunk is one call of
+    :func:`~wedgejax.krobots.plan_paths_k` (fresh buffers, the last chunk padded), and a pair
+    on one circle whose cyclic orders differ comes back NaN (:attr:`Status.CYCLIC_ORDER`).
 
     Args:
-        start: configurations P_i ``(*batch_i, 2)``.
+        start: configurations P_i ``(*batch_i, k)``; k (static) from the last axis.
         goal: configurations P_f, broadcast against ``start``.
         num_samples: samples per path K ≥ 2.
         n_circles: number of circles.
-        route: route policy; default :func:`default_route`.
+        route: route policy; default :func:`default_route`. Two robots only.
         chunk: pairs per chunk; default :func:`default_chunk`.
         check: validate the inputs eagerly (as :func:`plan`).
 
     Returns:
-        An iterator of Configs ``(n, K, 2)`` over the flattened batch.
+        An iterator of Configs ``(n, K, k)`` over the flattened batch.
 
     Raises:
         TypeError: a wrong argument type or dtype.
         ValueError: an invalid configuration (with ``check``), a bad ``chunk``,
-            ``num_samples``, ``n_circles`` or ``route``.
+            ``num_samples``, ``n_circles`` or ``route``, a ``route`` for k ≠ 2, start and
+            goal with different k.
     """
     check_num_samples(num_samples)
     chunk = default_chunk(num_samples) if chunk is None else chunk
     if not isinstance(chunk, int | np.integer) or isinstance(chunk, bool) or chunk < 1:
         raise ValueError(f"chunk must be a positive integer, got {chunk!r}")
-    start, goal, n_circles, route = _prepare(start, goal, n_circles, route, check)
-    arrays = [np.asarray(x).reshape(-1, 2) for x in (start.circle, start.angle, goal.circle,
+    two = _two_robots(route, start=start, goal=goal)
+    if two:
+        start, goal, n_circles, route = _prepare(start, goal, n_circles, route, check)
+    else:
+        start, goal, n_circles = _prepare_k(*_k_configs(start=start, goal=goal), n_circles,
+                                            check)
+    k = start.angle.shape[-1]
+    arrays = [np.asarray(x).reshape(-1, k) for x in (start.circle, start.angle, goal.circle,
                                                       goal.angle)]
     chunk = min(int(chunk), max(1, len(arrays[0])))        # a small batch is a single chunk
+    if not two:
+        return _chunks_k(arrays, chunk, num_samples, n_circles)
     return _chunks(arrays, chunk, num_samples, n_circles, route)
 
 
@@ -600,6 +659,17 @@ def _chunks(arrays, chunk, num_samples, n_circles, route) -> Iterator[Config]:
         yield Config(np.asarray(out.circle)[:n], np.asarray(out.angle)[:n])
 
 
+def _chunks_k(arrays, chunk, num_samples, n_circles) -> Iterator[Config]:
+    """k robots: :func:`~wedgejax.krobots.plan_paths_k` on each chunk (the last one padded)."""
+    size = len(arrays[0])
+    for lo in range(0, size, chunk):
+        n = min(chunk, size - lo)
+        part = [np.pad(x[lo:lo + n], ((0, chunk - n), (0, 0)), mode="edge") for x in arrays]
+        out = plan_paths_k(Config(*part[:2]), Config(*part[2:]), num_samples, n_circles,
+                           check=False)
+        yield Config(np.asarray(out.circle)[:n], np.asarray(out.angle)[:n])
+
+
 # -- domains of continuity --------------------------------------------------------------------
 
 def _node_point(cfg: Config, n_circles: int):
@@ -616,8 +686,11 @@ def is_node_point(cfg: Config, n_circles: int = 3, *, check: bool = True
                   ) -> Bool[Array, "*batch"]:
     """True where r(P) is a node: one robot at v, or different circles with α = β > 0.
 
+    For k ≠ 2 robots: where r(P) is a vertex of the graph G
+    (:func:`~wedgejax.krobots.is_vertex_k`).
+
     Args:
-        cfg: configurations ``(*batch, 2)``.
+        cfg: configurations ``(*batch, k)``.
         n_circles: number of circles (static).
         check: validate concrete input eagerly.
 
@@ -628,6 +701,8 @@ def is_node_point(cfg: Config, n_circles: int = 3, *, check: bool = True
         TypeError: not a Config, or a wrong dtype.
         ValueError: (eagerly, with ``check``) an invalid configuration; a bad ``n_circles``.
     """
+    if not _two_robots(None, cfg=cfg):
+        return is_vertex_k(as_config(cfg, "cfg", robots=None), n_circles, check=check)
     _check_static(n_circles, None)
     cfg = validate(cfg, n_circles) if check and is_concrete(cfg) else as_config(cfg, "cfg")
     return _node_point_jit(cfg, n_circles=int(n_circles))
@@ -649,10 +724,12 @@ def domain(start: Config, goal: Config, n_circles: int = 3, *, check: bool = Tru
     """The domain of continuity of each pair: 0 = U', 1 = V', 2 = W' (paper s.6; n ≥ 2).
 
     U' = neither P_i nor P_f is a node point, V' = exactly one is, W' = both are. For n = 1 the
-    two domains are 0 = r(P_i), r(P_f) not antipodal on D(1), 1 = antipodal.
+    two domains are 0 = r(P_i), r(P_f) not antipodal on D(1), 1 = antipodal. For k ≠ 2
+    robots the node points are the preimages of the vertices of G
+    (:func:`~wedgejax.krobots.domain_k`).
 
     Args:
-        start: configurations P_i ``(*batch_i, 2)``.
+        start: configurations P_i ``(*batch_i, k)``.
         goal: configurations P_f, broadcast against ``start``.
         n_circles: number of circles (static).
         check: validate concrete inputs eagerly.
@@ -662,7 +739,11 @@ def domain(start: Config, goal: Config, n_circles: int = 3, *, check: bool = Tru
 
     Raises:
         TypeError: not a Config, or a wrong dtype.
-        ValueError: (eagerly, with ``check``) an invalid configuration; a bad ``n_circles``.
+        ValueError: (eagerly, with ``check``) an invalid configuration; a bad ``n_circles``;
+            start and goal with different k.
     """
+    if not _two_robots(None, start=start, goal=goal):
+        start, goal = _k_configs(start=start, goal=goal)
+        return domain_k(start, goal, n_circles, check=check)
     start, goal, n_circles, _ = _prepare(start, goal, n_circles, None, check)
     return _domain_jit(start, goal, n_circles=n_circles)

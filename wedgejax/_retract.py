@@ -9,6 +9,10 @@ by one common factor ``(1 − t) + t·λ``:
 
 The formulas agree where exactly one robot is at v, so H is continuous on X. ``retract`` snaps
 the end state exactly onto N (the farther robot to θ = ½, the antipode as θ_A ± ½).
+
+``retract`` and ``homotopy`` take k robots (the last axis of the Config): for k ≠ 2 they are
+r : Conf_k(Γ) → G and its deformation (:func:`~wedgejax.krobots.retract_k`,
+:func:`~wedgejax.krobots.homotopy_k`), checked and masked as here.
 """
 
 from __future__ import annotations
@@ -16,9 +20,19 @@ from __future__ import annotations
 import jax.numpy as jnp
 
 from ._jit import is_concrete
-from ._space import Config, as_config, below_one, safe_divide, status, validate, vertex_distance
+from ._space import (
+    Config,
+    as_config,
+    below_one,
+    count_robots,
+    safe_divide,
+    status,
+    validate,
+    vertex_distance,
+)
 from ._status import Status
 from ._types import Array, Bool, Float
+from .krobots._retract import homotopy_k, retract_k
 
 __all__ = ["homotopy", "retract"]
 
@@ -92,12 +106,21 @@ def retract_unchecked(cfg: Config) -> Config:
     return Config(circle=cfg.circle, angle=angle)
 
 
+def _robots(cfg, n_circles: int | None) -> int:
+    """k of ``cfg``; for k ≠ 2 the graph G depends on n, so ``n_circles`` is required."""
+    k = count_robots(cfg=cfg)
+    if k != 2 and n_circles is None:
+        raise ValueError(f"n_circles is required for {k} robots (the retraction onto the graph "
+                         f"G counts the robots on each of the n circles)")
+    return k
+
+
 def _checked(cfg, n_circles, check: bool):
     """(config, status) of a public argument: validated eagerly, else converted."""
     if check and is_concrete(cfg):
         cfg = validate(cfg, n_circles, "cfg")
     else:
-        cfg = as_config(cfg, "cfg")
+        cfg = as_config(cfg, "cfg", robots=None)
     return cfg, status(cfg, n_circles)
 
 
@@ -111,25 +134,31 @@ def homotopy(cfg: Config, t: Float[Array, "*batch"] | float, n_circles: int | No
              check: bool = True) -> Config:
     """H_t(P): both distances to the vertex scaled by ``(1 − t) + t·λ``; H_0 = id, H_1 = r.
 
+    For k ≠ 2 robots H_t = (1 − t)·P + t·r(P) robot by robot
+    (:func:`~wedgejax.krobots.homotopy_k`).
+
     Args:
-        cfg: configurations ``(*batch, 2)``.
+        cfg: configurations ``(*batch, k)``.
         t: homotopy time in [0, 1], broadcast against the batch shape.
-        n_circles: number of circles for the circle-range check (``None``: circles ≥ 0).
+        n_circles: number of circles for the circle-range check (``None``: circles ≥ 0;
+            required for k ≠ 2).
         check: validate concrete input eagerly. With ``check=False`` nothing is validated or
             masked: the formula is evaluated as it is, for any input.
 
     Returns:
-        Config ``(*broadcast(batch, t), 2)``; circle −1 and NaN angles for an invalid
+        Config ``(*broadcast(batch, t), k)``; circle −1 and NaN angles for an invalid
         configuration (under ``jit``, where nothing can raise).
 
     Raises:
         TypeError: not a Config, or a wrong dtype (eagerly).
-        ValueError: an invalid configuration (eagerly), naming the first bad batch index.
+        ValueError: an invalid configuration (eagerly), naming the first bad batch index;
+            ``n_circles`` missing for k ≠ 2.
     """
+    two = _robots(cfg, n_circles) == 2
     if not check:
-        return homotopy_unchecked(cfg, t)
+        return homotopy_unchecked(cfg, t) if two else homotopy_k(cfg, t, n_circles)
     cfg, code = _checked(cfg, n_circles, check)
-    out = homotopy_unchecked(cfg, t)
+    out = homotopy_unchecked(cfg, t) if two else homotopy_k(cfg, t, n_circles)
     return _mask(out, jnp.broadcast_to(code, out.shape))
 
 
@@ -140,20 +169,25 @@ def retract(cfg: Config, n_circles: int | None = None, *, check: bool = True) ->
     unless rounding would put it on v, where it keeps its own scaled distance. Angles stay in
     [0, 1) and a robot off v stays off v.
 
+    For k ≠ 2 robots r : Conf_k(Γ) → G (:func:`~wedgejax.krobots.retract_k`).
+
     Args:
-        cfg: configurations ``(*batch, 2)``.
-        n_circles: number of circles for the circle-range check (``None``: circles ≥ 0).
+        cfg: configurations ``(*batch, k)``.
+        n_circles: number of circles for the circle-range check (``None``: circles ≥ 0;
+            required for k ≠ 2).
         check: validate concrete input eagerly; ``False`` evaluates the formula unmasked.
 
     Returns:
-        Config ``(*batch, 2)``; circle −1 and NaN angles for an invalid configuration (under
+        Config ``(*batch, k)``; circle −1 and NaN angles for an invalid configuration (under
         ``jit``).
 
     Raises:
         TypeError: not a Config, or a wrong dtype (eagerly).
-        ValueError: an invalid configuration (eagerly), naming the first bad batch index.
+        ValueError: an invalid configuration (eagerly), naming the first bad batch index;
+            ``n_circles`` missing for k ≠ 2.
     """
+    two = _robots(cfg, n_circles) == 2
     if not check:
-        return retract_unchecked(cfg)
+        return retract_unchecked(cfg) if two else retract_k(cfg, n_circles)
     cfg, code = _checked(cfg, n_circles, check)
-    return _mask(retract_unchecked(cfg), code)
+    return _mask(retract_unchecked(cfg) if two else retract_k(cfg, n_circles), code)

@@ -33,6 +33,7 @@ __all__ = [
     "status",
     "validate",
     "robot_pairs",
+    "count_robots",
 ]
 
 
@@ -273,6 +274,37 @@ def as_config(cfg: Any, name: str = "cfg", robots: int | None = 2) -> Config:
             and isinstance(angle, jax.Array):
         return cfg
     return Config(jnp.asarray(circle), jnp.asarray(angle))
+
+
+def count_robots(**configs: Any) -> int:
+    """The number of robots k, the last axis shared by the Config arguments (static).
+
+    Args:
+        **configs: the Config arguments by name (``start=…, goal=…``).
+
+    Returns:
+        k ≥ 1.
+
+    Raises:
+        TypeError: an argument that is not a Config.
+        ValueError: circle and angle shapes that are not both ``(*batch, k)`` with k ≥ 1, or
+            arguments with different numbers of robots.
+    """
+    counts = {}
+    for name, cfg in configs.items():
+        if not isinstance(cfg, Config):
+            raise TypeError(f"{name} must be a wedgejax.Config, got {type(cfg).__name__}")
+        shape = np.shape(cfg.angle)
+        if not shape or shape[-1] < 1 or np.shape(cfg.circle) != shape:
+            raise ValueError(f"{name}.circle and {name}.angle must both have shape (..., k) "
+                             f"with k >= 1 robots, got {np.shape(cfg.circle)} and {shape}")
+        counts[name] = shape[-1]
+    if len(set(counts.values())) > 1:
+        said = " and ".join(f"{name} has {k} robot{'s' * (k != 1)}"
+                            for name, k in counts.items())
+        raise ValueError(f"{said}: every configuration must have the same number k of robots "
+                         f"(the last axis)")
+    return next(iter(counts.values()))
 
 
 def _int32_circles(circle):

@@ -4,6 +4,9 @@ Conf_k(Γ) deformation-retracts onto a graph G (:func:`graph`, :func:`retract_k`
 :func:`homotopy_k`), so its homology is that of G (:func:`betti_numbers` computes it
 independently) and TC = 3 for n ≥ 2. The planner (:func:`plan_k`) retracts to G, moves to a
 vertex, follows a fixed route and reverses: continuous on three domains U', V', W'.
+
+The top-level functions of :mod:`wedgejax` (``plan``, ``retract``, ``explain``, …) take k robots
+and call these for k ≠ 2.
 """
 
 from ._config import CYCLIC_ORDER, format_k, parse_k, status_k, validate_k
@@ -16,7 +19,7 @@ from ._homology import (
     topological_complexity,
     wedge_euler_characteristic,
 )
-from ._planner import KPlan, domain_k, plan_k, plan_paths_k, sample_k
+from ._planner import KPlan, domain_k, is_vertex_k, path_at_k, plan_k, plan_paths_k, sample_k
 from ._retract import homotopy_k, locate, normalized_distance, retract_k
 from ._routes import ROUTE_TABLE_MAX_VERTICES, Routes, route_tables
 
@@ -28,5 +31,5 @@ __all__ = [
     "wedge_euler_characteristic", "topological_complexity",
     "Routes", "route_tables", "ROUTE_TABLE_MAX_VERTICES",
     "explain_k", "describe_vertex",
-    "KPlan", "plan_k", "sample_k", "plan_paths_k", "domain_k",
+    "KPlan", "plan_k", "sample_k", "path_at_k", "plan_paths_k", "domain_k", "is_vertex_k",
 ]

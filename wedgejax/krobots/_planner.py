@@ -34,7 +34,7 @@ import jax.numpy as jnp
 import numpy as np
 
 from .._jit import is_concrete
-from .._space import Config, common_float, safe_divide
+from .._space import Config, as_config, as_float, common_float, safe_divide
 from .._status import Status, error_if, raise_on_failure
 from .._steps import FINAL, FIRST, MAIN, PRELIMINARY, THIRD, check_num_samples, times
 from .._types import Array, Bool, Float, Int
@@ -44,7 +44,7 @@ from ._graph import graph
 from ._retract import edge_point, locate, wrap
 from ._routes import next_edge, route_tables
 
-__all__ = ["KPlan", "plan_k", "sample_k", "plan_paths_k", "domain_k"]
+__all__ = ["KPlan", "plan_k", "sample_k", "path_at_k", "plan_paths_k", "domain_k", "is_vertex_k"]
 
 
 @jax.tree_util.register_dataclass
@@ -165,8 +165,10 @@ def _segments(start: Config, goal: Config, n: int):
     return [*head, *main, *tail], jnp.stack([u_i, u_f], -1), domain, code
 
 
-def _plan_impl(start: Config, goal: Config, n_circles: int) -> KPlan:
+def _plan_impl(start: Config, goal: Config, n_circles: int, throw: bool = False) -> KPlan:
     segments, vertices, domain, code = _segments(start, goal, n_circles)
+    if throw:
+        error_if(code, "plan")
     circle, a, b = (jnp.stack(x, -2) for x in zip(*segments, strict=True))
     steps = np.array([PRELIMINARY, FIRST, *[MAIN] * (len(segments) - 4), THIRD, FINAL],
                      np.int32)
@@ -178,7 +180,7 @@ def _plan_impl(start: Config, goal: Config, n_circles: int) -> KPlan:
                  n_circles=n_circles)
 
 
-_plan_jit = jax.jit(_plan_impl, static_argnames="n_circles")
+_plan_jit = jax.jit(_plan_impl, static_argnames=("n_circles", "throw"))
 
 
 def _prepare(start, goal, n_circles, check):
@@ -193,6 +195,7 @@ def _prepare(start, goal, n_circles, check):
     if check and is_concrete(start, goal):
         validate_k(start, n_circles, "start")
         validate_k(goal, n_circles, "goal")
+    start, goal = as_config(start, "start", robots=k), as_config(goal, "goal", robots=k)
     batch = jnp.broadcast_shapes(start.shape, goal.shape)
     dtype = common_float(start.angle.dtype, goal.angle.dtype)
 
@@ -216,7 +219,8 @@ def _raise_components(p: KPlan, start: Config, goal: Config) -> None:
                              ) from None
 
 
-def plan_k(start: Config, goal: Config, n_circles: int = 3, *, check: bool = True) -> KPlan:
+def plan_k(start: Config, goal: Config, n_circles: int = 3, *, check: bool = True,
+           throw: bool = False) -> KPlan:
     """Plan collision-free paths of k robots from ``start`` to ``goal`` (batched, jitted).
 
     Args:
@@ -225,6 +229,8 @@ def plan_k(start: Config, goal: Config, n_circles: int = 3, *, check: bool = Tru
         n_circles: n (static).
         check: validate concrete inputs eagerly. Under ``jit``/``vmap`` invalid pairs give
             ``status != 0`` and NaN angles instead.
+        throw: also raise when some pair is invalid, inside ``jit`` too, at run time
+            (:func:`wedgejax._status.error_if`); eagerly a plain ``ValueError``.
 
     Returns:
         :class:`KPlan` of batch shape ``(*batch,)``.
@@ -236,9 +242,12 @@ def plan_k(start: Config, goal: Config, n_circles: int = 3, *, check: bool = Tru
         TypeError: if start or goal is not a Config.
     """
     start, goal, n = _prepare(start, goal, n_circles, check)
-    p = _plan_jit(start, goal, n_circles=n)
-    if check and is_concrete(start, goal):
+    eager = is_concrete(start, goal)
+    p = _plan_jit(start, goal, n_circles=n, throw=throw and not eager)
+    if check and eager:
         _raise_components(p, start, goal)
+    if throw and eager:
+        raise_on_failure(p.status, "plan")
     return p
 
 
@@ -295,16 +304,50 @@ def sample_k(p: KPlan, num_samples: int = 129) -> Config:
     return _evaluate(p, t)
 
 
-def _plan_paths_impl(start, goal, num_samples, n_circles):
+@jax.jit
+def _path_at_jit(p: KPlan, t) -> Config:
+    t = jnp.broadcast_to(t, p.shape)
+    c = _evaluate(p, t[..., None])
+    bad = ~((t >= 0) & (t <= 1))[..., None]                          # NaN fails both
+    return Config(jnp.where(bad, -1, c.circle[..., 0, :]),
+                  jnp.where(bad, jnp.nan, c.angle[..., 0, :]))
+
+
+def path_at_k(p: KPlan, t: Float[Array, "*batch"] | float) -> Config:
+    """The k-robot path's position at the fraction ``t`` ∈ [0, 1] of its travelled length.
+
+    The positions of :func:`sample_k` at its sample times, for any t; exact P_i at t = 0 and
+    P_f at t = 1. Differentiable in ``t`` and in the plan's angles.
+
+    Args:
+        p: a :class:`KPlan` of batch shape ``(*batch,)``.
+        t: parameters, broadcast against ``(*batch,)``; Python numbers or a float array.
+
+    Returns:
+        Config ``(*batch, k)``; NaN angles and circle −1 where ``t`` is NaN or outside
+        [0, 1], or the plan is invalid.
+
+    Raises:
+        TypeError: ``p`` is not a KPlan, or ``t`` is not a float.
+    """
+    if not isinstance(p, KPlan):
+        raise TypeError(f"p must be a wedgejax.krobots.KPlan, got {type(p).__name__}")
+    return _path_at_jit(p, as_float(t, "t", p.start.dtype))
+
+
+def _plan_paths_impl(start, goal, num_samples, n_circles, throw=False):
     p = _plan_impl(start, goal, n_circles)
+    if throw:
+        error_if(p.status, "plan_paths")
     return sample_k(p, num_samples=num_samples), p.status
 
 
-_plan_paths_jit = jax.jit(_plan_paths_impl, static_argnames=("num_samples", "n_circles"))
+_plan_paths_jit = jax.jit(_plan_paths_impl,
+                          static_argnames=("num_samples", "n_circles", "throw"))
 
 
 def plan_paths_k(start: Config, goal: Config, num_samples: int = 129, n_circles: int = 3, *,
-                 check: bool = True) -> Config:
+                 check: bool = True, throw: bool = False) -> Config:
     """The planned k-robot paths sampled at K = ``num_samples`` points by travelled length.
 
     Args:
@@ -312,6 +355,7 @@ def plan_paths_k(start: Config, goal: Config, num_samples: int = 129, n_circles:
         num_samples: K ≥ 2 (static).
         n_circles: n (static).
         check: as :func:`plan_k`.
+        throw: as :func:`plan_k`.
 
     Returns:
         Config ``(*batch, K, k)`` (NaN angles and circle −1 for invalid pairs).
@@ -319,10 +363,15 @@ def plan_paths_k(start: Config, goal: Config, num_samples: int = 129, n_circles:
     Raises:
         ValueError, TypeError: as :func:`plan_k`, and for ``num_samples < 2``.
     """
+    check_num_samples(num_samples)
     start, goal, n = _prepare(start, goal, n_circles, check)
-    paths, code = _plan_paths_jit(start, goal, num_samples=num_samples, n_circles=n)
-    if check and is_concrete(start, goal) and (np.asarray(code) == CYCLIC_ORDER).any():
+    eager = is_concrete(start, goal)
+    paths, code = _plan_paths_jit(start, goal, num_samples=int(num_samples), n_circles=n,
+                                  throw=throw and not eager)
+    if check and eager and (np.asarray(code) == CYCLIC_ORDER).any():
         _raise_components(_plan_jit(start, goal, n_circles=n), start, goal)
+    if throw and eager:
+        raise_on_failure(code, "plan_paths")
     return paths
 
 
@@ -336,3 +385,28 @@ def domain_k(start: Config, goal: Config, n_circles: int = 3, *, check: bool = T
         int32 ``(*batch,)``: how many of r(P_i), r(P_f) are vertices of G.
     """
     return plan_k(start, goal, n_circles, check=check).domain
+
+
+@functools.partial(jax.jit, static_argnames="n_circles")
+def _vertex_jit(cfg: Config, n_circles: int) -> Bool[Array, "*batch"]:
+    _, s = locate(cfg, n_circles)
+    return ((s == 0) | (s == 1)) & (status_k(cfg, n_circles) == Status.OK)
+
+
+def is_vertex_k(cfg: Config, n_circles: int = 3, *, check: bool = True) -> Bool[Array, "*batch"]:
+    """True where r(P) is a vertex of G (the k-robot node points: domains count them).
+
+    Args:
+        cfg: Config ``(*batch, k)``.
+        n_circles: n (static).
+        check: validate concrete input eagerly.
+
+    Returns:
+        bool ``(*batch,)``; False for an invalid configuration (under ``jit``).
+
+    Raises:
+        TypeError: ``cfg`` is not a Config.
+        ValueError: (eagerly, with ``check``) an invalid configuration; a bad ``n_circles``.
+    """
+    cfg, _, n = _prepare(cfg, cfg, n_circles, check)
+    return _vertex_jit(cfg, n_circles=n)

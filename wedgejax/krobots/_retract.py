@@ -106,8 +106,8 @@ def edge_point(edge: Int[Array, "*batch"], s: Float[Array, "*batch"], n_circles:
 def wrap(lifted: Float[Array, "*batch k"], at_v: Array) -> Float[Array, "*batch k"]:
     """Lifted angles in [0, 1] to [0, 1): 1 is v only where ``at_v``; elsewhere a robot that
     rounds up to 1 stays at the largest float below 1."""
-    below_one = below_one(lifted.dtype)
-    return jnp.where(lifted >= 1.0, jnp.where(at_v, 0.0, below_one), lifted).astype(
+    top = below_one(lifted.dtype)
+    return jnp.where(lifted >= 1.0, jnp.where(at_v, 0.0, top), lifted).astype(
         lifted.dtype)
 
 

@@ -58,7 +58,7 @@ def test_cli_reports_bad_input_clearly(capsys):
     assert main(["plan", "--start", "A=1:0.20,B=1:0.20", "--goal", "A=3:0.40,B=3:0.90"]) == 2
     assert "collision" in capsys.readouterr().err
     assert main(["plan", "--start", "A=1:0.2", "--goal", "A=3:0.40,B=3:0.90"]) == 2
-    assert "cannot parse" in capsys.readouterr().err
+    assert "has 2 robots, expected 1" in capsys.readouterr().err
 
 
 @pytest.mark.slow

@@ -414,8 +414,8 @@ def test_int64_circle_past_int32_does_not_wrap_to_circle_0():
 
 
 def test_status_of_a_wrong_shape_is_an_error():
-    with pytest.raises(ValueError, match=r"shape \(\.\.\., 2\)"):
-        wj.status(wj.Config(jnp.zeros((1, 3), jnp.int32), jnp.full((1, 3), 0.25)))
+    with pytest.raises(ValueError, match=r"shape \(\.\.\., k\)"):
+        wj.status(wj.Config(jnp.zeros((1, 3), jnp.int32), jnp.full((1, 2), 0.25)))
 
 
 @pytest.mark.parametrize("t", [float("nan"), -0.1, 1.5])

@@ -13,14 +13,18 @@ from typing import Any, cast
 __all__ = ["main", "build_parser"]
 
 DESCRIPTION = """\
-Collision-free motion planning for two robots on a wedge of circles.
+Collision-free motion planning for robots on a wedge of circles.
 
-Configurations are written A=<circle>:<angle>,B=<circle>:<angle>: circles numbered
-from 1, angles in fractions of a turn (0 is the vertex shared by all circles, 0.5 the
-pole), e.g. A=1:0.20,B=2:0.70."""
+Configurations are written A=<circle>:<angle>,B=<circle>:<angle>,...: one item per
+robot, lettered A, B, C, ... in order, circles numbered from 1, angles in fractions of a
+turn (0 is the vertex shared by all circles, 0.5 the pole), e.g. A=1:0.20,B=2:0.70 for
+two robots or A=1:0.2,B=2:0.7,C=3:0.5 for three."""
 
 MAX_CIRCLES = 100
 """Largest ``--circles`` of ``plan`` (the route tables grow with n²)."""
+
+MAX_ROBOTS = 26
+"""Largest ``--robots`` of ``plan`` (robots are lettered A … Z)."""
 
 
 class UsageError(Exception):
@@ -60,6 +64,14 @@ def _check_circles(n: int) -> None:
         raise UsageError(f"--circles must be 1 … {MAX_CIRCLES}, got {n}")
 
 
+def _check_robots(robots: int | None, route: str | None, start_text: str) -> None:
+    if robots is not None and not 1 <= robots <= MAX_ROBOTS:
+        raise UsageError(f"--robots must be 1 … {MAX_ROBOTS}, got {robots}")
+    if route is not None and robots is not None and robots != 2:
+        raise UsageError(f"--route applies to two robots only (the paper's network); "
+                         f"--start {start_text!r} has {robots} robots: leave --route out")
+
+
 def _plan(args: argparse.Namespace) -> int:
     import jax
 
@@ -68,28 +80,42 @@ def _plan(args: argparse.Namespace) -> int:
     from ._space import Config
 
     _check_circles(args.circles)
+    _check_robots(args.robots, None, args.start)
     with jax.enable_x64(True):                  # exact decimal angles in the printout
-        start = _parse(Config, args.start, args.circles, "--start")
-        goal = _parse(Config, args.goal, args.circles, "--goal")
+        start = _parse(Config, args.start, args.circles, "--start", args.robots,
+                       f"--robots {args.robots}")
+        k = start.angle.shape[-1]
+        goal = _parse(Config, args.goal, args.circles, "--goal", k,
+                      f"as many as --start {_echo(args.start)!r} has")
+        _check_robots(k, args.route, _echo(args.start))
         p = plan(start, goal, n_circles=args.circles, route=args.route)
         d = int(domain(start, goal, n_circles=args.circles))
         lines = _explain.explain(p)
         length = float(p.length)
     name = (f"{_explain.DOMAIN_NAMES[d]}'" if args.circles > 1
             else ("non-antipodal", "antipodal")[d])
+    robots = "" if k == 2 else f"{k} robot{'s' * (k != 1)}, "
     print(f"P_i = {_echo(args.start)}   P_f = {_echo(args.goal)}   "
-          f"(circles numbered 1 … {args.circles}, angles in fractions of a turn)")
+          f"({robots}circles numbered 1 … {args.circles}, angles in fractions of a turn)")
     print(f"domain: {name}   path length: {length:.6g}")
-    for k, line in enumerate(lines):
-        print(f"  {k}. {line}" if k else f"  {line}")
+    for j, line in enumerate(lines):            # explain_k numbers its own steps (k ≠ 2)
+        print(f"  {j}. {line}" if j and k == 2 else f"  {line}")
     return 0
 
 
-def _parse(config_cls, text: str, n_circles: int, option: str):
+def _parse(config_cls, text: str, n_circles: int, option: str, robots: int | None,
+           why: str):
+    """One configuration of the command line, validated; ``robots`` (with the reason ``why``)
+    is the number of robots it must have, if known."""
     from ._space import validate
 
     try:
-        return validate(config_cls.parse(text, n_circles=n_circles), n_circles)
+        cfg = config_cls.parse(text, n_circles=n_circles)
+        if robots is not None and cfg.angle.shape[-1] != robots:
+            count = cfg.angle.shape[-1]
+            raise UsageError(f"{option} {_echo(text)!r} has {count} robot{'s' * (count != 1)}, "
+                             f"expected {robots} ({why})")
+        return validate(cfg, n_circles)
     except ValueError as err:
         message = str(err).replace("invalid configuration cfg: ", "")
         raise UsageError(f"{option} {text!r}: {message}") from None
@@ -160,15 +186,20 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("plan", help="plan one motion and print its steps", **common,
                        description="Plan one collision-free motion and print its steps.\n\n"
                        + DESCRIPTION.split("\n\n", 1)[1])
-    p.add_argument("--start", required=True, metavar="A=c:θ,B=c:θ",
-                   help="start configuration P_i, e.g. A=1:0.20,B=2:0.70")
-    p.add_argument("--goal", required=True, metavar="A=c:θ,B=c:θ",
-                   help="goal configuration P_f, e.g. A=3:0.40,B=3:0.90")
+    p.add_argument("--start", required=True, metavar="A=c:θ,B=c:θ,…",
+                   help="start configuration P_i, e.g. A=1:0.20,B=2:0.70 (two robots) or "
+                   "A=1:0.2,B=2:0.7,C=3:0.5 (three); it sets the number of robots k")
+    p.add_argument("--goal", required=True, metavar="A=c:θ,B=c:θ,…",
+                   help="goal configuration P_f with as many robots as --start, e.g. "
+                   "A=3:0.40,B=3:0.90")
+    p.add_argument("--robots", type=int, default=None,
+                   help="number of robots k, checked against --start and --goal (default: "
+                   "as many as --start has)")
     p.add_argument("--circles", type=int, default=3,
                    help=f"number of circles n of the wedge (1 … {MAX_CIRCLES})")
     p.add_argument("--route", choices=("zigzag", "shortest"), default=None,
-                   help="route policy between nodes (default: zigzag for n = 3, shortest "
-                   "otherwise)")
+                   help="route policy between nodes, two robots only (default: zigzag for "
+                   "n = 3, shortest otherwise)")
     p.set_defaults(func=_plan)
     from .analysis import _command
 

@@ -13,6 +13,9 @@ divisions are double-where guarded), and invalid plans give NaN values (failure 
   converges to it as the sampling is refined);
 - time at unit top speed: each robot moves at speed ≤ 1, so a segment on which both move linearly
   takes max(|Δθ_A|, |Δθ_B|); summed over segments (plan) or pieces (sampled path).
+
+Each functional takes k robots: the sums and maxima run over all k robots (a
+:class:`~wedgejax.krobots.KPlan` or a Config ``(*batch, K, k)``).
 """
 
 from __future__ import annotations
@@ -26,6 +29,7 @@ import numpy as np
 from ._planner import Plan, plan
 from ._space import Config, gamma_distance
 from ._types import Array, ArrayLike, Float, Scalar, no_type_check
+from .krobots._planner import KPlan
 
 __all__ = ["travelled_length", "plan_length", "time_at_unit_speed", "path_cost", "COSTS"]
 
@@ -33,17 +37,18 @@ COSTS = ("length", "time")
 """Cost functionals of :func:`path_cost`: travelled length or time at unit top speed."""
 
 
-def _piece_lengths(paths: Config) -> Float[Array, "*batch P 2"]:
-    """Each robot's geodesic distance on Γ between consecutive samples: ``(*batch, K−1, 2)``."""
+def _piece_lengths(paths: Config) -> Float[Array, "*batch P k"]:
+    """Each robot's geodesic distance on Γ between consecutive samples: ``(*batch, K−1, k)``."""
     c, a = paths.circle, paths.angle
     return gamma_distance(c[..., :-1, :], a[..., :-1, :], c[..., 1:, :], a[..., 1:, :])
 
 
 def travelled_length(paths: Config) -> Scalar:
-    """Σ_k d_Γ(a_k, a_{k+1}) + d_Γ(b_k, b_{k+1}) over a sampled path.
+    """Σ_j Σ_robots d_Γ(x_j, x_{j+1}) over a sampled path (for two robots
+    Σ_j d_Γ(a_j, a_{j+1}) + d_Γ(b_j, b_{j+1})).
 
     Args:
-        paths: sample lists ``(*batch, K, 2)``.
+        paths: sample lists ``(*batch, K, k)``.
 
     Returns:
         float ``(*batch,)``; NaN for a path with NaN samples.
@@ -51,11 +56,12 @@ def travelled_length(paths: Config) -> Scalar:
     return jnp.sum(_piece_lengths(paths), axis=(-2, -1))
 
 
-def plan_length(p: Plan) -> Scalar:
-    """Exact travelled length of a plan, Σ_segments |Δθ_A| + |Δθ_B|.
+def plan_length(p: Plan | KPlan) -> Scalar:
+    """Exact travelled length of a plan, Σ_segments Σ_robots |Δθ| (|Δθ_A| + |Δθ_B| for two).
 
     Args:
-        p: plans of batch shape ``(*batch,)``.
+        p: plans of batch shape ``(*batch,)``: a :class:`~wedgejax.Plan` or a
+            :class:`~wedgejax.krobots.KPlan`.
 
     Returns:
         float ``(*batch,)``; NaN for an invalid plan.
@@ -64,25 +70,26 @@ def plan_length(p: Plan) -> Scalar:
 
 
 @no_type_check
-def time_at_unit_speed(x: Plan | Config) -> Scalar:
-    """Duration at unit top speed: Σ max(|Δθ_A|, |Δθ_B|) over a plan's segments, or over a
+def time_at_unit_speed(x: Plan | KPlan | Config) -> Scalar:
+    """Duration at unit top speed: Σ max_robots |Δθ| over a plan's segments, or over a
     sampled path's pieces (geodesic distances on Γ).
 
     Args:
-        x: plans of batch shape ``(*batch,)``, or sample lists ``(*batch, K, 2)``.
+        x: plans of batch shape ``(*batch,)`` (a Plan or a KPlan), or sample lists
+            ``(*batch, K, k)``.
 
     Returns:
         float ``(*batch,)``.
 
     Raises:
-        TypeError: neither a Plan nor a Config.
+        TypeError: neither a Plan, a KPlan nor a Config.
     """
-    if isinstance(x, Plan):
+    if isinstance(x, Plan | KPlan):
         steps = jnp.abs(x.end - x.start)
     elif isinstance(x, Config):
         steps = _piece_lengths(x)
     else:
-        raise TypeError(f"expected a Plan or a Config, got {type(x).__name__}")
+        raise TypeError(f"expected a Plan, a KPlan or a Config, got {type(x).__name__}")
     return jnp.sum(jnp.max(steps, axis=-1), axis=-1)
 
 
@@ -101,23 +108,25 @@ def path_cost(start_angle: ArrayLike, goal_angle: ArrayLike, start_circle: Array
     """Cost of the plan from (start_circle, start_angle) to (goal_circle, goal_angle).
 
     Angles first, so ``jax.value_and_grad(path_cost, argnums=(0, 1))`` differentiates with respect
-    to both endpoints' angles ``(*batch, 2)``; circles are integer ``(*batch, 2)`` (no gradient).
-    Jit-compiled; invalid pairs give NaN.
+    to both endpoints' angles ``(*batch, k)``; circles are integer ``(*batch, k)`` (no gradient).
+    k robots from the last axis (k ≠ 2: :func:`~wedgejax.krobots.plan_k`). Jit-compiled;
+    invalid pairs give NaN.
 
     Args:
-        start_angle: angles of P_i ``(*batch, 2)`` (fractions of a turn).
-        goal_angle: angles of P_f ``(*batch, 2)``.
+        start_angle: angles of P_i ``(*batch, k)`` (fractions of a turn).
+        goal_angle: angles of P_f ``(*batch, k)``.
         start_circle: integer circles of P_i, broadcast against ``start_angle``.
         goal_circle: integer circles of P_f, broadcast against ``goal_angle``.
         n_circles: number of circles (static).
-        route: route policy (static).
+        route: route policy (static); two robots only.
         cost: ``"length"`` (:func:`plan_length`) or ``"time"`` (:func:`time_at_unit_speed`).
 
     Returns:
         float ``(*batch,)``.
 
     Raises:
-        ValueError: an unknown ``cost``.
+        ValueError: an unknown ``cost``, a ``route`` for k ≠ 2, start and goal with
+            different k.
     """
     if cost not in COSTS:
         raise ValueError(f"cost must be one of {COSTS}, got {cost!r}")

@@ -1,8 +1,8 @@
 """Path geometry of sample lists: the lifted continuous path, its exact clearance, regularity.
 
-A :class:`~wedgejax.Config` ``(*batch, K, 2)`` is read as the path that, between samples k and
-k+1 (a *piece*), moves each robot along the geodesic of Γ at constant speed, both robots on one
-parameter s ∈ [0, 1]. In *lifted* coordinates u ∈ ℝ (θ = u mod 1) with the sample's circle label
+A :class:`~wedgejax.Config` ``(*batch, K, k)`` of k robots is read as the path that, between
+samples j and j+1 (a *piece*), moves each robot along the geodesic of Γ at constant speed, all
+robots on one parameter s ∈ [0, 1]. In *lifted* coordinates u ∈ ℝ (θ = u mod 1) with the sample's circle label
 fixed, a robot's piece is
 
 - same label c: the segment u_k → u_{k+1} on circle c (it may pass v and stay on c);
@@ -16,7 +16,8 @@ Between the *events* (s = 0, 1, a robot at v) each robot sits on one circle and 
 in u. On different circles the separation δ(u_A) + δ(u_B) is then concave; on one circle it is
 dist(u_A − u_B, ℤ), zero exactly when u_A − u_B passes an integer. So the minimum over a piece is
 the minimum at the events, or 0 if u_A − u_B passes an integer between two events on a common
-circle (:func:`path_clearance`).
+circle (:func:`path_clearance`). For k robots the clearance of a piece is the least of the
+k(k − 1)/2 pairs' (+∞ for one robot).
 """
 
 from __future__ import annotations
@@ -25,7 +26,7 @@ from typing import NamedTuple
 
 import jax.numpy as jnp
 
-from ._space import Config, safe_divide
+from ._space import Config, robot_pairs, safe_divide
 from ._types import Array, Float, Host
 
 __all__ = ["Lift", "lift", "path_clearance", "is_regular"]
@@ -34,8 +35,8 @@ __all__ = ["Lift", "lift", "path_clearance", "is_regular"]
 class Lift(NamedTuple):
     """Lifted coordinates of a sample list (see the module docstring).
 
-    u: ``(*b, K, 2)`` with u ≡ θ (mod 1); circle: ``(*b, K, 2)`` labels; via: ``(*b, K−1, 2)`` the
-    integer m_k (lifted v) of a switching piece; switch: ``(*b, K−1, 2)`` the labels differ.
+    u: ``(*b, K, k)`` with u ≡ θ (mod 1); circle: ``(*b, K, k)`` labels; via: ``(*b, K−1, k)`` the
+    integer m_j (lifted v) of a switching piece; switch: ``(*b, K−1, k)`` the labels differ.
     """
 
     u: Array
@@ -56,11 +57,11 @@ def lift(paths: Config) -> Lift:
     u_{k+1} = m_k + w(θ_{k+1}), with w(x) = x − round(x). So u_0 = θ_0 and u is a cumulative sum.
 
     Args:
-        paths: sample lists ``(*batch, K, 2)``.
+        paths: sample lists ``(*batch, K, k)``.
 
     Returns:
-        :class:`Lift` with ``u``, ``circle`` ``(*batch, K, 2)`` and ``via``, ``switch``
-        ``(*batch, K − 1, 2)``.
+        :class:`Lift` with ``u``, ``circle`` ``(*batch, K, k)`` and ``via``, ``switch``
+        ``(*batch, K − 1, k)``.
     """
     theta, circle = paths.angle, paths.circle
     switch = circle[..., 1:, :] != circle[..., :-1, :]
@@ -86,7 +87,21 @@ def _parts(lf: Lift) -> tuple[Array, Array]:
 
 
 def _piece_clearance(lf: Lift) -> Float[Array, "*b P"]:
-    """Exact minimum separation over each piece (module docstring): ``(*b, K−1)``."""
+    """Exact minimum separation over each piece (module docstring): ``(*b, K−1)``; for k ≠ 2
+    robots the least over every pair of robots."""
+    k = lf.u.shape[-1]
+    if k == 2:
+        return _pair_clearance(lf)
+    pairs = robot_pairs(k)
+    if not len(pairs):
+        return jnp.full(lf.via.shape[:-1], jnp.inf, lf.u.dtype)
+    # Each field (..., k) → (P, ..., 2): the pairs on a leading axis, robots (i, j) last.
+    by_pair = Lift(*(jnp.moveaxis(jnp.asarray(x)[..., pairs], -2, 0) for x in lf))
+    return jnp.min(_pair_clearance(by_pair), axis=0)
+
+
+def _pair_clearance(lf: Lift) -> Float[Array, "*b P"]:
+    """:func:`_piece_clearance` of two robots."""
     u0, u1 = lf.u[..., :-1, :], lf.u[..., 1:, :]
     c0, c1 = lf.circle[..., :-1, :], lf.circle[..., 1:, :]
     p0, p1 = _parts(lf)
@@ -122,12 +137,13 @@ def _piece_clearance(lf: Lift) -> Float[Array, "*b P"]:
 
 
 def path_clearance(paths: Config) -> Float[Array, "*batch P"]:
-    """Exact minimum separation of A and B over each piece of a sample list.
+    """Exact minimum separation of the robots over each piece of a sample list.
 
-    Pieces are geodesic on Γ for each robot (module docstring).
+    Pieces are geodesic on Γ for each robot (module docstring); for k robots the least
+    separation of any two of them (+∞ for one robot).
 
     Args:
-        paths: sample lists ``(*batch, K, 2)``.
+        paths: sample lists ``(*batch, K, k)``.
 
     Returns:
         float ``(*batch, K − 1)``: the clearance of each piece, 0 where it collides.
@@ -139,7 +155,7 @@ def is_regular(paths: Config) -> Array:
     """True where every robot's every part is shorter than ½ (geodesics unique).
 
     Args:
-        paths: sample lists ``(*batch, K, 2)``.
+        paths: sample lists ``(*batch, K, k)``.
 
     Returns:
         bool ``(*batch,)``.

@@ -43,7 +43,7 @@ from scipy.sparse.csgraph import dijkstra
 
 from ._differentiable import travelled_length
 from ._geometry import is_regular, path_clearance
-from ._space import Config, validate
+from ._space import Config, count_robots, validate
 from ._types import Array, ArrayLike
 
 __all__ = ["optimal_length", "optimal_path", "discretization_bound", "Grid", "grid"]
@@ -253,7 +253,12 @@ def _search(g: Grid, links: _Links, i: int, want_path: bool, upper: float = np.i
 
 def _as_pairs(start: Config, goal: Config, n_circles: int) -> tuple[Config, Config, tuple]:
     """Validate and broadcast to flat NumPy batches ``(B, 2)``; also the batch shape."""
-    start, goal = validate(start, n_circles, "start"), validate(goal, n_circles, "goal")
+    k = count_robots(start=start, goal=goal)
+    if k != 2:
+        raise ValueError(f"the grid optimum (optimal_length, optimal_path) is built for two "
+                         f"robots (a graph on Γ_R × Γ_R), got {k} robots; for k robots compare "
+                         f"with the planned length (wedgejax.plan_length) instead")
+    start, goal = validate(start, n_circles, "start", 2), validate(goal, n_circles, "goal", 2)
     shape = np.broadcast_shapes(np.shape(start.angle), np.shape(goal.angle))
 
     def flat(c: Config) -> Config:
@@ -284,7 +289,8 @@ def optimal_length(start: Config, goal: Config, n_circles: int = 3, resolution: 
 
     Raises:
         TypeError: not a Config, or a wrong dtype.
-        ValueError: an invalid configuration, or a bad ``n_circles`` / ``resolution``.
+        ValueError: an invalid configuration, a bad ``n_circles`` / ``resolution``, or a
+            number of robots other than two (the grid is built for two).
     """
     start, goal, shape = _as_pairs(start, goal, n_circles)
     g = grid(n_circles, resolution)
@@ -320,7 +326,7 @@ def optimal_path(start: Config, goal: Config, n_circles: int = 3, resolution: in
 
     Raises:
         TypeError: not a Config, or a wrong dtype.
-        ValueError: an invalid or batched configuration.
+        ValueError: an invalid or batched configuration, or a number of robots other than two.
     """
     start, goal, shape = _as_pairs(start, goal, n_circles)
     if shape != ():

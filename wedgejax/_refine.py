@@ -41,6 +41,10 @@ ever jumps between circles: each circle change stays on its piece of the input, 
 The result is the iterate of least objective among those shorter than the input (by more than
 the rounding of the length, K·eps relative), and the input itself (status ``KEPT_INPUT``) if there
 is none: ``refine`` never lengthens a path.
+
+**k robots.** All of this holds robot by robot and pair by pair: sample lists
+``(*batch, K, k)`` are refined the same way, the clearance of a piece being the least over the
+k(k − 1)/2 pairs of robots (:func:`~wedgejax.path_clearance`).
 """
 
 from __future__ import annotations
@@ -69,7 +73,7 @@ class Refined:
     """Result of :func:`refine` (a pytree).
 
     Attributes:
-        paths: the refined sample lists ``(*batch, K, 2)``, endpoints and circle labels unchanged.
+        paths: the refined sample lists ``(*batch, K, k)``, endpoints and circle labels unchanged.
         length: travelled length of each result; never above ``initial_length``.
         initial_length: travelled length of each input.
         clearance: min separation over all pieces of the result (exact, > 0 for a valid input).
@@ -139,7 +143,7 @@ def _objective(lf0: Lift, smoothing):
 
 def _refine_one(paths: Config, max_steps: int, learning_rate, smoothing, margin, tol,
                 patience: int, n_circles: int) -> Refined:
-    """Refine one sample list ``(K, 2)`` (vmapped by :func:`refine`)."""
+    """Refine one sample list ``(K, k)`` (vmapped by :func:`refine`)."""
     lf0 = lift(paths)
     num = paths.angle.shape[-2]
     basis = _sine_basis(num, paths.angle.dtype)
@@ -225,7 +229,7 @@ def _refine_jit(paths, max_steps, learning_rate, smoothing, margin, tol, patienc
 def refine(paths: Config, *, max_steps: int = 1000, learning_rate: float = 0.03,
            smoothing: float = 0.3, margin: float = 1e-3, tol: float = 1e-6,
            patience: int = 100, n_circles: int = 3) -> Refined:
-    """Shorten and smooth sample lists ``(*batch, K ≥ 3, 2)``; endpoints, labels, homotopy kept.
+    """Shorten and smooth sample lists ``(*batch, K ≥ 3, k)``; endpoints, labels, homotopy kept.
 
     Adam (learning rate warmed up over 50 steps, then decaying to 1/100 of ``learning_rate`` at
     ``max_steps``) on the sine coefficients of the interior samples' lifted angles, minimizing
@@ -238,7 +242,8 @@ def refine(paths: Config, *, max_steps: int = 1000, learning_rate: float = 0.03,
     one unchanged as ``INVALID_INPUT``; the result is never longer than the input.
 
     Args:
-        paths: sample lists ``(*batch, K, 2)``, K ≥ 3 (e.g. from :func:`~wedgejax.plan_paths`).
+        paths: sample lists ``(*batch, K, k)`` of k robots, K ≥ 3 (e.g. from
+            :func:`~wedgejax.plan_paths`).
         max_steps: optimizer steps at most (static).
         learning_rate: Adam's peak learning rate.
         smoothing: weight of the energy term.
@@ -253,11 +258,11 @@ def refine(paths: Config, *, max_steps: int = 1000, learning_rate: float = 0.03,
 
     Raises:
         TypeError: not a Config, or a wrong dtype.
-        ValueError: shapes other than ``(*batch, K, 2)`` with K ≥ 3.
+        ValueError: shapes other than ``(*batch, K, k)`` with K ≥ 3.
     """
-    paths = as_config(paths, "paths")
+    paths = as_config(paths, "paths", robots=None)
     if paths.angle.ndim < 2:
-        raise ValueError(f"paths must have shape (..., K, 2), got {paths.angle.shape}")
+        raise ValueError(f"paths must have shape (..., K, k), got {paths.angle.shape}")
     if paths.angle.shape[-2] < 3:
         raise ValueError(f"paths need K >= 3 samples (an interior one to move), got "
                          f"{paths.angle.shape[-2]}")

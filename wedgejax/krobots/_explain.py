@@ -47,7 +47,8 @@ def explain_k(p) -> list[str]:
         p: an unbatched :class:`~wedgejax.krobots.KPlan`.
 
     Returns:
-        Lines: the domain and the vertices u_i, u_f; then, numbered by step, which robots
+        Lines: the domain (for n = 1: whether r(P_i), r(P_f) are antipodal on their cycle of
+        G) and the vertices u_i, u_f; then, numbered by step, which robots
         move on which circle from where to where.
 
     Raises:
@@ -63,7 +64,9 @@ def explain_k(p) -> list[str]:
     step = np.asarray(p.step)
     k = circle.shape[-1]
     u_i, u_f = (int(x) for x in np.asarray(p.vertices))
-    lines = [f"domain {DOMAIN_NAMES[int(p.domain)]}': from the vertex "
+    name = (f"domain {DOMAIN_NAMES[int(p.domain)]}'" if p.n_circles > 1
+            else ("not antipodal on its cycle", "antipodal on its cycle")[int(p.domain)])
+    lines = [f"{name}: from the vertex "
              f"[{describe_vertex(u_i, p.n_circles, k)}] to the vertex "
              f"[{describe_vertex(u_f, p.n_circles, k)}]"]
     for j in range(len(step)):

@@ -18,10 +18,15 @@ Measures, and writes to ``bench.json`` (machine, versions, date, load), ``bench.
 - the analyzer's throughput (pairs/s) at its defaults, adaptive and full measurement, on one
   CPU device and sharded over two in one process; and the job (``run_analysis``) on one process
   and on two local processes joined by ``jax.distributed``, each after a warm-up run;
+- k robots: ``plan_paths`` of k = 3 robots on n = 3 circles (10⁶ pairs × 129 samples; the
+  kernel and the timing of :mod:`wedgejax.krobots.bench`);
 - the machine's memory-write bandwidth floor (``ndarray.fill`` on touched memory, 1 and 2
   threads) and the ratio of wedgejax's output rate (2 × (int32 + float32) per sample) to it.
 
 The last printed line is the headline: wedgejax / NumPy at N = 10⁶, 129 samples.
+
+    python experiments/bench.py --krobots-only --krobots-pairs 10000 --out /tmp/bench-k
+                                                   # the k-robot row alone (krobots.json)
 """
 
 from __future__ import annotations
@@ -51,6 +56,19 @@ from wedgejax import default_chunk
 SIZES, SAMPLES = (10**4, 10**5, 10**6), (33, 129, 513)
 ENTRY_POINTS = ("plan", "plan_paths", "sample", "domain", "path_at")
 HEADLINE = (10**6, 129)
+KROBOTS = {"n_circles": 3, "n_robots": 3, "pairs": 10**6, "num_samples": 129}
+"""The k-robot row: k = 3 robots on n = 3 circles."""
+
+
+def bench_krobots(pairs: int, num_samples: int = 129, repeats: int = 3) -> dict:
+    """The k-robot row: compile time and pairs/s of ``plan_paths`` for k = 3, n = 3
+    (:func:`wedgejax.krobots.bench.bench`, the kernel the top-level ``plan_paths`` runs)."""
+    from wedgejax.krobots.bench import bench
+
+    n, k = KROBOTS["n_circles"], KROBOTS["n_robots"]
+    out = bench(n, k, pairs, num_samples, repeats)
+    return {"impl": "wedgejax", "robots": k, "circles": n, "pairs": pairs,
+            "num_samples": num_samples, **out}
 
 
 # -- subprocess workers (fresh interpreters: float64 mode, cold compiles, caches, devices) --------
@@ -377,10 +395,24 @@ def main(argv=None) -> dict:
     ap.add_argument("--quick", action="store_true", help="reduced sizes, under a minute")
     ap.add_argument("--out", type=Path, default=ROOT / "out" / "bench",
                     help="output folder (default: out/bench, ignored by git)")
+    ap.add_argument("--krobots-pairs", type=int, default=None,
+                    help=f"pairs of the k-robot row (default {KROBOTS['pairs']:.0e}, 10^5 with "
+                    "--quick)")
+    ap.add_argument("--krobots-only", action="store_true",
+                    help="run the k-robot row alone and write krobots.json")
     args = ap.parse_args(argv)
     targets = _targets(args.out)
     args.out.mkdir(parents=True, exist_ok=True)
     quick = args.quick
+    krobots_pairs = args.krobots_pairs or (10**5 if quick else KROBOTS["pairs"])
+    if args.krobots_only:
+        row = bench_krobots(krobots_pairs, KROBOTS["num_samples"])
+        (args.out / "krobots.json").write_text(json.dumps({"machine": machine(), "krobots": row},
+                                                          indent=2))
+        print(f"k = {row['robots']}, n = {row['circles']}, {row['pairs']} pairs x "
+              f"{row['num_samples']} samples: compile {row['compile_s']:.2f} s, "
+              f"{row['pairs_per_s']:,.0f} pairs/s (wrote {args.out / 'krobots.json'})")
+        return {"krobots": row}
     sizes = (5 * 10**4,) if quick else SIZES
     samples = SAMPLES
     repeats = 2 if quick else 5
@@ -434,7 +466,10 @@ def main(argv=None) -> dict:
         for d in (1, 2) for adaptive in (True, False)]
     analyzer_job = [analyzer_processes(analyzer_pairs * 2, p, tmp) for p in (1, 2)]
 
-    # 5. the write-bandwidth floor and the ratio to it.
+    # 5. k robots: plan_paths of k = 3 robots on n = 3 circles.
+    krobots = bench_krobots(krobots_pairs, KROBOTS["num_samples"], repeats=min(repeats, 3))
+
+    # 6. the write-bandwidth floor and the ratio to it.
     floor = bandwidth_floor(256 if quick else 1024)
     bytes_per_pair = 129 * 2 * (4 + 4)
     headline_n = max(sizes) if quick else HEADLINE[0]
@@ -453,7 +488,7 @@ def main(argv=None) -> dict:
               "command": "python experiments/bench.py" + (" --quick" if quick else ""),
               "throughput": rows, "agreement": checks, "compile": compile_,
               "chunked_memory": memory, "analyzer": analyzer, "analyzer_job": analyzer_job,
-              "bandwidth": floor,
+              "krobots": krobots, "bandwidth": floor,
               "headline": {"pairs": headline_n, "num_samples": 129,
                            "wedgejax_over_numpy": wj["pairs_per_s"] / npy["pairs_per_s"],
                            "wedgejax_over_python": wj["pairs_per_s"] / py["pairs_per_s"]},
@@ -522,6 +557,10 @@ def report(result: dict) -> None:
     for a in result["analyzer_job"]:
         print(f"  run_analysis on {a['processes']} process(es), {a['devices']} device(s): "
               f"{a['pairs_per_s']:.0f} pairs/s ({a['pairs']} pairs, {a['measured_s']:.2f} s)")
+    kr = result["krobots"]
+    print(f"\nk robots: plan_paths of k = {kr['robots']} on n = {kr['circles']} circles, "
+          f"{kr['pairs']:.0e} pairs x {kr['num_samples']} samples: {kr['pairs_per_s']:,.0f} "
+          f"pairs/s (compile {kr['compile_s']:.2f} s)")
     b = result["bandwidth"]
     print(f"\nwrite bandwidth floor (ndarray.fill): {b['1_thread_gb_per_s']:.1f} GB/s (1 thread), "
           f"{b['2_thread_gb_per_s']:.1f} GB/s (2 threads); wedgejax writes "

@@ -2,8 +2,8 @@
 
 A :class:`~wedgejax.Config` ``(*batch, K, k)`` of k robots is read as the path that, between
 samples j and j+1 (a *piece*), moves each robot along the geodesic of Γ at constant speed, all
-robots on one parameter s ∈ [0, 1]. In *lifted* coordinates u ∈ ℝ (θ = u mod 1) with the sample's circle label
-fixed, a robot's piece is
+robots on one parameter s ∈ [0, 1]. In *lifted* coordinates u ∈ ℝ (θ = u mod 1) with the
+sample's circle label fixed, a robot's piece is
 
 - same label c: the segment u_k → u_{k+1} on circle c (it may pass v and stay on c);
 - labels c ≠ c': u_k → m_k on c, then m_k → u_{k+1} on c', where the integer m_k is v. The

@@ -57,7 +57,15 @@ from ._space import (
 from ._status import Status, error_if, raise_on_failure
 from ._steps import FINAL, FIRST, MAIN, PRELIMINARY, STEP_NAMES, THIRD, check_num_samples, times
 from ._types import Array, Bool, Float, Int, no_type_check
-from .krobots._planner import KPlan, domain_k, is_vertex_k, path_at_k, plan_k, plan_paths_k, sample_k
+from .krobots._planner import (
+    KPlan,
+    domain_k,
+    is_vertex_k,
+    path_at_k,
+    plan_k,
+    plan_paths_k,
+    sample_k,
+)
 from .krobots._planner import _prepare as _prepare_k
 
 __all__ = [
@@ -627,8 +635,8 @@ def plan_paths_chunked(start: Config, goal: Config, num_samples: int = 129, n_ci
     if two:
         start, goal, n_circles, route = _prepare(start, goal, n_circles, route, check)
     else:
-        start, goal, n_circles = _prepare_k(*_k_configs(start=start, goal=goal), n_circles,
-                                            check)
+        start_k, goal_k = _k_configs(start=start, goal=goal)
+        start, goal, n_circles = _prepare_k(start_k, goal_k, n_circles, check)
     k = start.angle.shape[-1]
     arrays = [np.asarray(x).reshape(-1, k) for x in (start.circle, start.angle, goal.circle,
                                                       goal.angle)]

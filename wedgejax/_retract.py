@@ -115,6 +115,13 @@ def _robots(cfg, n_circles: int | None) -> int:
     return k
 
 
+def _formula(cfg: Config, n_circles: int | None, t=None) -> Config:
+    """r (``t`` None) or H_t of two or of k robots, unmasked (:func:`_robots` checked k, n)."""
+    if n_circles is None or count_robots(cfg=cfg) == 2:
+        return retract_unchecked(cfg) if t is None else homotopy_unchecked(cfg, t)
+    return retract_k(cfg, n_circles) if t is None else homotopy_k(cfg, t, n_circles)
+
+
 def _checked(cfg, n_circles, check: bool):
     """(config, status) of a public argument: validated eagerly, else converted."""
     if check and is_concrete(cfg):
@@ -154,11 +161,11 @@ def homotopy(cfg: Config, t: Float[Array, "*batch"] | float, n_circles: int | No
         ValueError: an invalid configuration (eagerly), naming the first bad batch index;
             ``n_circles`` missing for k ≠ 2.
     """
-    two = _robots(cfg, n_circles) == 2
+    _robots(cfg, n_circles)
     if not check:
-        return homotopy_unchecked(cfg, t) if two else homotopy_k(cfg, t, n_circles)
+        return _formula(cfg, n_circles, t)
     cfg, code = _checked(cfg, n_circles, check)
-    out = homotopy_unchecked(cfg, t) if two else homotopy_k(cfg, t, n_circles)
+    out = _formula(cfg, n_circles, t)
     return _mask(out, jnp.broadcast_to(code, out.shape))
 
 
@@ -186,8 +193,8 @@ def retract(cfg: Config, n_circles: int | None = None, *, check: bool = True) ->
         ValueError: an invalid configuration (eagerly), naming the first bad batch index;
             ``n_circles`` missing for k ≠ 2.
     """
-    two = _robots(cfg, n_circles) == 2
+    _robots(cfg, n_circles)
     if not check:
-        return retract_unchecked(cfg) if two else retract_k(cfg, n_circles)
+        return _formula(cfg, n_circles)
     cfg, code = _checked(cfg, n_circles, check)
-    return _mask(retract_unchecked(cfg) if two else retract_k(cfg, n_circles), code)
+    return _mask(_formula(cfg, n_circles), code)

@@ -82,6 +82,11 @@ class KPlan:
         return tuple(self.status.shape)
 
     @property
+    def segment_length(self) -> Float[Array, "*batch S"]:
+        """Travelled length Σ_robots |Δθ| of each segment."""
+        return jnp.sum(jnp.abs(self.end - self.start), axis=-1)
+
+    @property
     def length(self) -> Float[Array, "*batch"]:
         """Travelled length Σ_segments Σ_robots |Δθ|."""
         return jnp.sum(jnp.abs(self.end - self.start), axis=(-2, -1))

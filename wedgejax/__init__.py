@@ -4,7 +4,9 @@ The configuration space X = C²(Γ) of two robots on Γ = ∨ₙ S¹ deformation
 N ≃ ∨_b S¹ with b = 3n(n−1) + 1, so TC(X) = 3 for n ≥ 2. The planner retracts P to N, moves to a
 node, follows a fixed route (the paper's zigzag circle for n = 3) and reverses; it is continuous
 on each of three domains U', V', W'. The model and its conventions are written out in the
-documentation (``docs/model.md``); :mod:`wedgejax.krobots` plans any number of robots.
+documentation (``docs/model.md``). Every public function takes k robots, read from the last axis
+of its Configs ``(*batch, k)``: k = 2 is the paper's planner, any other k runs
+:mod:`wedgejax.krobots` (the graph G onto which Conf_k(Γ) retracts).
 
 Layout: space → retraction → network → planner → domains; the analyzer (:mod:`wedgejax.analysis`)
 treats the planner as a black box; drawing lives in :mod:`wedgejax.render`, which the core never

@@ -16,9 +16,9 @@ DESCRIPTION = """\
 Collision-free motion planning for robots on a wedge of circles.
 
 Configurations are written A=<circle>:<angle>,B=<circle>:<angle>,...: one item per
-robot, lettered A, B, C, ... in order, circles numbered from 1, angles in fractions of a
-turn (0 is the vertex shared by all circles, 0.5 the pole), e.g. A=1:0.20,B=2:0.70 for
-two robots or A=1:0.2,B=2:0.7,C=3:0.5 for three."""
+robot, lettered A, B, C, ... in order, circles numbered from 1, angles in
+fractions of a turn (0 is the vertex shared by all circles, 0.5 the pole), e.g.
+A=1:0.20,B=2:0.70 for two robots or A=1:0.2,B=2:0.7,C=3:0.5 for three."""
 
 MAX_CIRCLES = 100
 """Largest ``--circles`` of ``plan`` (the route tables grow with n²)."""

@@ -4,9 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from .._explain import DOMAIN_NAMES, describe_point
-from .._planner import STEP_NAMES
 from .._status import Status
+from .._steps import DOMAIN_NAMES, STEP_NAMES, describe_point
 from ._config import LETTERS
 from ._graph import graph
 
@@ -48,7 +47,8 @@ def explain_k(p) -> list[str]:
         p: an unbatched :class:`~wedgejax.krobots.KPlan`.
 
     Returns:
-        Lines: the domain and the vertices u_i, u_f; then, numbered by step, which robots
+        Lines: the domain (for n = 1: whether r(P_i), r(P_f) are antipodal on their cycle of
+        G) and the vertices u_i, u_f; then, numbered by step, which robots
         move on which circle from where to where.
 
     Raises:
@@ -64,7 +64,9 @@ def explain_k(p) -> list[str]:
     step = np.asarray(p.step)
     k = circle.shape[-1]
     u_i, u_f = (int(x) for x in np.asarray(p.vertices))
-    lines = [f"domain {DOMAIN_NAMES[int(p.domain)]}': from the vertex "
+    name = (f"domain {DOMAIN_NAMES[int(p.domain)]}'" if p.n_circles > 1
+            else ("not antipodal on its cycle", "antipodal on its cycle")[int(p.domain)])
+    lines = [f"{name}: from the vertex "
              f"[{describe_vertex(u_i, p.n_circles, k)}] to the vertex "
              f"[{describe_vertex(u_f, p.n_circles, k)}]"]
     for j in range(len(step)):

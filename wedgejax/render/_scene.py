@@ -70,11 +70,13 @@ class SampleCase:
 @functools.cache
 def sample_case(pair: tuple[str, str] = SAMPLE_PAIR) -> SampleCase:
     """Plan the sample pair (cached)."""
-    from .._planner import plan
+    from .._planner import Plan, plan
     from .._space import Config
 
     start, goal = Config.parse(pair[0]), Config.parse(pair[1])
     p = plan(start, goal)
+    if not isinstance(p, Plan):
+        raise ValueError(f"the sample case plans two robots, got {pair}")
     return SampleCase(start, goal, p, np.asarray(p.circle), np.asarray(p.start, float),
                       np.asarray(p.end, float), np.asarray(p.step),
                       _t_edges(np.asarray(p.segment_length, float)))

@@ -18,8 +18,8 @@ import wedgejax.krobots as wk
 BATCH = 4
 """One batch size for the whole file (each kernel compiles once per (n, k))."""
 
-CASES = [(1, 3), (2, 1), (3, 3), (4, 4)]
-"""(n, k): every n from 1 to 4 and k = 1, 3, 4."""
+CASES = [(1, 3), (3, 3), *(pytest.param(*c, marks=pytest.mark.slow) for c in [(2, 1), (4, 4)])]
+"""(n, k): every n from 1 to 4 and k = 1, 3, 4 (n = 2 and 4 behind ``-m slow``)."""
 
 START3 = "A=1:0.2,B=2:0.7,C=3:0.5"
 GOAL3 = "A=3:0.4,B=1:0.9,C=2:0.25"

@@ -19,8 +19,8 @@ from wedgejax._network import CROSS, DIAGONAL, network
 from wedgejax._planner import FIRST, MAIN, PRELIMINARY, THIRD, plan, plan_paths
 from wedgejax._space import Config
 from wedgejax.render import _geometry as geo
-from wedgejax.render._registry import FIGURES, figure_spec
-from wedgejax.render._render import render_figures
+from wedgejax.render._registry import EXTRA_FIGURES, FIGURES, figure_spec
+from wedgejax.render._render import render_figures, write_index
 from wedgejax.render._scene import sample_case
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -101,11 +101,25 @@ def test_every_figure_renders_with_its_caption(rendered):
         assert pixels.std() > 10, spec.stem
 
 
-def test_index_lists_every_figure(rendered):
-    index = (rendered / "README.md").read_text(encoding="utf-8")
+def _assert_index_lists_every_figure(index: str) -> None:
     for spec in FIGURES:
         assert f"| {spec.number} | [{spec.caption}]({spec.stem}.png) |" in index
     assert "(plan.gif)" in index
+    for extra in EXTRA_FIGURES:
+        assert extra.stem in index, extra.stem
+
+
+def test_index_page_lists_every_figure_with_its_note(tmp_path):
+    notes = {spec.number: f"note {spec.number}" for spec in FIGURES}
+    extras = {extra.stem: f"note {extra.stem}" for extra in EXTRA_FIGURES}
+    index = write_index(tmp_path, notes, extras=extras).read_text(encoding="utf-8")
+    _assert_index_lists_every_figure(index)
+    assert all(note in index for note in [*notes.values(), *extras.values()])
+
+
+@pytest.mark.slow
+def test_index_lists_every_figure(rendered):
+    _assert_index_lists_every_figure((rendered / "README.md").read_text(encoding="utf-8"))
 
 
 @pytest.mark.slow

@@ -18,17 +18,17 @@ __all__ = ["Directions", "make_directions", "twins"]
 @jax.tree_util.register_dataclass
 @dataclasses.dataclass(frozen=True)
 class Directions:
-    """Perturbation directions of pairs, per endpoint (P_i, P_f) and robot (A, B).
+    """Perturbation directions of pairs, per endpoint (P_i, P_f) and robot (A, B, …).
 
     Attributes:
-        step: float ``(*batch, D, 2, 2)`` signed length along Γ in units of δ (counterclockwise
+        step: float ``(*batch, D, 2, k)`` signed length along Γ in units of δ (counterclockwise
             positive), sup-norm 1 over the perturbed entries, 0 elsewhere.
-        circle: int32 ``(*batch, D, 2, 2)`` circle a robot continues on when it leaves v or
+        circle: int32 ``(*batch, D, 2, k)`` circle a robot continues on when it leaves v or
             crosses it (it lands on the side given by the sign of its signed position).
     """
 
-    step: Float[Array, "*batch D 2 2"]
-    circle: Int[Array, "*batch D 2 2"]
+    step: Float[Array, "*batch D 2 k"]
+    circle: Int[Array, "*batch D 2 k"]
 
 
 def twins(options: AnalysisOptions, explicit: Directions | None = None) -> np.ndarray:
@@ -40,7 +40,7 @@ def twins(options: AnalysisOptions, explicit: Directions | None = None) -> np.nd
 
     Args:
         options: the analysis options (directions, axis circles, endpoints moved).
-        explicit: explicit directions ``(D, 2, 2)``, if any.
+        explicit: explicit directions ``(D, 2, k)``, if any.
 
     Returns:
         int32 ``(D,)`` the index of each direction's twin, −1 where it has none.
@@ -48,7 +48,7 @@ def twins(options: AnalysisOptions, explicit: Directions | None = None) -> np.nd
     if explicit is not None:
         return np.full(explicit.step.shape[-3], -1, np.int32)
     out = []
-    for robot in range(2 * sum(options.mask)):              # the order of make_directions
+    for robot in range(options.n_robots * sum(options.mask)):   # the order of make_directions
         for k in range(options.axis_circles):
             for sign in range(2):
                 out.append(2 * options.axis_circles * robot + sign if k else -1)
@@ -57,7 +57,7 @@ def twins(options: AnalysisOptions, explicit: Directions | None = None) -> np.nd
 
 def make_directions(key, num_random: int = 4, n_circles: int = 3,
                     perturb: tuple[bool, bool] = (True, True), dtype: Any = None,
-                    axis_circles: int = AXIS_CIRCLES) -> Directions:
+                    axis_circles: int = AXIS_CIRCLES, n_robots: int = 2) -> Directions:
     """Directions for one pair: axis moves of each robot alone, then ``num_random`` random moves.
 
     Axis moves: each robot of each perturbed endpoint by ±δ, landing (if it leaves or crosses
@@ -74,9 +74,11 @@ def make_directions(key, num_random: int = 4, n_circles: int = 3,
         perturb: which endpoints ``(P_i, P_f)`` move.
         dtype: float dtype of the steps (default: JAX's default float).
         axis_circles: circles per robot of the axis moves.
+        n_robots: the number k of robots.
 
     Returns:
-        :class:`Directions` ``(D, 2, 2)``, ``D = 4·axis_circles·(endpoints moved) + num_random``.
+        :class:`Directions` ``(D, 2, k)``,
+        ``D = 2·k·axis_circles·(endpoints moved) + num_random``.
 
     Raises:
         ValueError: ``axis_circles`` outside 1 … ``n_circles``.
@@ -84,17 +86,18 @@ def make_directions(key, num_random: int = 4, n_circles: int = 3,
     if not 1 <= axis_circles <= n_circles:
         raise ValueError(f"axis_circles must be in 1 … {n_circles}, got {axis_circles}")
     dtype = jnp.result_type(float) if dtype is None else dtype
-    draw = jax.random.uniform(key, (1 + 2 * num_random, 2, 2), dtype)
+    k = int(n_robots)
+    draw = jax.random.uniform(key, (1 + 2 * num_random, 2, k), dtype)
     circles = jnp.minimum(jnp.floor(draw * n_circles), n_circles - 1).astype(jnp.int32)
     axis_steps, axis_circle = [], []
     for e in range(2):
         if not perturb[e]:
             continue
-        for r in range(2):
-            for k in range(axis_circles):
+        for r in range(k):
+            for j in range(axis_circles):
                 for sign in (1.0, -1.0):
-                    axis_steps.append(jnp.zeros((2, 2), dtype).at[e, r].set(sign))
-                    axis_circle.append(jnp.mod(circles[0] + k, n_circles))
+                    axis_steps.append(jnp.zeros((2, k), dtype).at[e, r].set(sign))
+                    axis_circle.append(jnp.mod(circles[0] + j, n_circles))
     mask = jnp.asarray(perturb, dtype)[:, None]                      # (endpoint, 1)
     u = (2.0 * draw[1:1 + num_random] - 1.0) * mask
     u = u / jnp.max(jnp.abs(u), axis=(-2, -1), keepdims=True)

@@ -25,14 +25,17 @@ import numpy as np
 
 from .. import _progress
 from .._space import Config
+from ..krobots._config import LETTERS
 from . import _distributed, _sampling
 from ._checkpoint import RunFolder
 from ._measure import PathsFn, default_paths_fn, jump
+from ._model import parse
 from ._options import AnalysisOptions
 from ._result import AnalysisResult, Tally
 from ._runner import run_chunks
 
-__all__ = ["run_analysis", "scaling", "AnalysisRun", "SCALING_PAIRS", "SEGMENT_CHUNKS"]
+__all__ = ["run_analysis", "scaling", "scaling_pairs", "AnalysisRun", "SCALING_PAIRS",
+           "SEGMENT_CHUNKS"]
 
 SCALING_PAIRS = {
     "vertex (A at v)": ("A=1:0,B=2:0.3", "A=2:0.6,B=1:0.2"),
@@ -41,6 +44,37 @@ SCALING_PAIRS = {
     "near (v, v)": ("A=1:0.001,B=2:0.002", "A=2:0.6,B=1:0.2"),
 }
 """Representative pairs of the scaling figure, J(δ) over a sweep of δ (circles 1, 2: any n)."""
+
+_TIE = "v-empty vertex (d̃₁ = d̃₂)"
+
+
+def scaling_pairs(n_robots: int = 2) -> dict[str, tuple[str, str]]:
+    """The scaling figure's named pairs for k robots (circles 1 and 2 only: any n ≥ 2).
+
+    k = 2: :data:`SCALING_PAIRS`. Otherwise robots A and B are placed as there and robot
+    i ≥ 2 sits on circle 2 − (i mod 2) (from 1), 0.4 to 0.6 of a turn from v, in both
+    endpoints; the cross center becomes a tie of the two least normalized distances
+    (``"v-empty vertex (d̃₁ = d̃₂)"``), with A and B at distances (m_B + 1)/64 and
+    (m_A + 1)/64 from v (exact in binary floating point), and k = 1 keeps robot A alone (the
+    tie pair becomes A at its pole).
+    """
+    k = int(n_robots)
+    if k == 2:
+        return dict(SCALING_PAIRS)
+    per = [sum(1 for i in range(2, k) if 2 - i % 2 == c) for c in (1, 2)]
+    extra, seen = [], [0, 0]
+    for i in range(2, k):
+        c = 2 - i % 2
+        seen[c - 1] += 1
+        extra.append(f"{LETTERS[i]}={c}:{0.4 + 0.2 * seen[c - 1] / (per[c - 1] + 1):.6g}")
+    tie_a, tie_b = (per[1] + 2) / 64, (per[0] + 2) / 64        # (m_B + 1)/64, (m_A + 1)/64
+    out = {}
+    for name, (a, b) in SCALING_PAIRS.items():
+        if name.startswith("cross"):
+            name, a = _TIE, f"A=1:{tie_a:g},B=2:{tie_b:g}" if k > 1 else "A=1:0.5"
+        out[name] = tuple(",".join([t.split(",")[0]] if k == 1 else [t, *extra])
+                          for t in (a, b))
+    return out
 
 SCALING_DELTAS = tuple(10.0 ** -k for k in range(1, 7))
 
@@ -62,7 +96,7 @@ class AnalysisRun(NamedTuple):
 
 
 def _stack(texts: Sequence[str]) -> Config:
-    cfgs = [Config.parse(t) for t in texts]
+    cfgs = [parse(t) for t in texts]
     return Config.of(np.stack([c.circle for c in cfgs]), np.stack([c.angle for c in cfgs]))
 
 
@@ -110,51 +144,88 @@ def _host(c: Config) -> Config:
     return Config(np.asarray(c.circle), np.asarray(c.angle))
 
 
-def _drawn(kind: str, key, n: int, width: int) -> Callable[[int, int], tuple[Config, Config]]:
+def _drawn(kind: str, key, n: int, width: int, k: int
+           ) -> Callable[[int, int], tuple[Config, Config]]:
     """Pairs ``lo … hi − 1`` of a sampler, drawn a chunk at a time (one compiled shape)."""
+    robots = {} if k == 2 else {"n_robots": k}
+
     def pairs(lo: int, hi: int) -> tuple[Config, Config]:
         if kind == "random":
-            s, g = _sampling.random_pairs(width, key, n, index_offset=lo)
+            s, g = _sampling.random_pairs(width, key, n, index_offset=lo, **robots)
         else:
-            s, g = _sampling.targeted_pairs(kind, width, key, n, index_offset=lo)
+            s, g = _sampling.targeted_pairs(kind, width, key, n, index_offset=lo, **robots)
         return _host(s)[:hi - lo], _host(g)[:hi - lo]
     return pairs
 
 
+def _slices(resolution: int, n: int, k: int, node_slice: bool
+            ) -> dict[str, tuple[str, int]]:
+    """The slices of a run: name → (P_f text, resolution); none for one robot."""
+    if k < 2:
+        return {}
+    generic, node, _ = _sampling.slice_configs(k, n)
+    slices = {"slice": (generic, resolution)}
+    if node_slice:
+        slices["node_slice"] = (node, max(1, resolution // 2))
+    return slices
+
+
+def slice_axes(k: int, n: int) -> _sampling.SliceAxes | None:
+    """The axes of a run's slices for k ≠ 2 robots (A and B vary), None for two."""
+    return None if k == 2 else _sampling.SliceAxes((0, 1), _sampling.slice_configs(k, n)[2])
+
+
 def _groups(resolution: int, pairs: int, targeted: int, n: int, node_slice: bool, key,
-            width: int) -> tuple[list[_Group], dict[str, tuple[str, int]]]:
+            width: int, k: int = 2) -> tuple[list[_Group], dict[str, tuple[str, int]]]:
     """The sample groups of :func:`run_analysis` and the slices among them."""
     k_random, k_target = jax.random.split(key)
-    slices = {"slice": (_sampling.GENERIC_GOAL, resolution)}
-    if node_slice:
-        slices["node_slice"] = (_sampling.NODE_GOAL, max(1, resolution // 2))
+    slices = _slices(resolution, n, k, node_slice)
+    axes = slice_axes(k, n)
     groups = []
     for name, (text, res) in slices.items():
-        s, g, _ = _sampling.slice_grid(Config.parse(text), res, n)
+        goal = parse(text)
+        start = None if axes is None else _fixed_start(goal, axes.fixed)
+        s, g, _ = _sampling.slice_grid(goal, res, n, start=start)
         s, g = _host(s), _host(g)
 
         def grid(lo: int, hi: int, s: Config = s, g: Config = g) -> tuple[Config, Config]:
             return s[lo:hi], g[lo:hi]
 
         groups.append(_Group(name, s.shape[0], "start", False, grid))
-    groups.append(_Group("random", pairs, "both", False, _drawn("random", k_random, n, width)))
+    groups.append(_Group("random", pairs, "both", False,
+                         _drawn("random", k_random, n, width, k)))
     for t, kind in enumerate(_sampling.TARGETS):
         groups.append(_Group(kind, targeted, "both", kind in ("U", "V", "W"),
-                             _drawn(kind, jax.random.fold_in(k_target, t), n, width)))
+                             _drawn(kind, jax.random.fold_in(k_target, t), n, width, k)))
     return groups, slices
 
 
-def _check_sizes(resolution: int, pairs: int, targeted: int, seed: int, n: int) -> None:
+def _fixed_start(goal: Config, fixed: str) -> Config:
+    """A P_i of the goal's k robots whose robots C, D, … are those of ``fixed`` (text)."""
+    circle, angle = np.array(goal.circle), np.array(goal.angle)
+    for item in filter(None, fixed.split(",")):
+        robot, place = item.split("=")
+        c, t = place.split(":")
+        i = LETTERS.index(robot)
+        circle[i], angle[i] = int(c) - 1, float(t)
+    return Config.of(circle, angle.astype(np.asarray(goal.angle).dtype))
+
+
+def _check_sizes(resolution: int, pairs: int, targeted: int, seed: int, n: int, k: int = 2
+                 ) -> None:
     for name, value, low in (("resolution", resolution, 1), ("pairs", pairs, 0),
-                             ("targeted", targeted, 0), ("n_circles", n, 2)):
+                             ("targeted", targeted, 0), ("n_circles", n, 2),
+                             ("n_robots", k, 1)):
         if not isinstance(value, int | np.integer) or isinstance(value, bool) or value < low:
             raise ValueError(f"{name} must be an integer >= {low}, got {value!r}")
     if max(pairs, targeted) >= 2**32:
         raise ValueError("pairs are indexed by 32-bit integers: pass fewer than 2**32 a group")
     if not isinstance(seed, int | np.integer) or not -2**63 <= seed < 2**63:
         raise ValueError(f"seed must be an integer in -2**63 … 2**63 - 1, got {seed!r}")
+    if k > 26:
+        raise ValueError(f"robots are lettered A … Z: pass at most 26, got {k}")
     side = n * resolution
-    need = BYTES_PER_SLICE_PAIR * (side**2 + (n * max(1, resolution // 2))**2)
+    need = BYTES_PER_SLICE_PAIR * (side**2 + (n * max(1, resolution // 2))**2) * k // 2
     have = os.sysconf("SC_PHYS_PAGES") * os.sysconf("SC_PAGE_SIZE")
     if need > have:
         raise ValueError(f"resolution {resolution} needs about {need / 2**30:,.0f} GiB for its "
@@ -239,6 +310,10 @@ def _summary(tallies: Mapping[str, Tally], groups: list[_Group], options: Analys
                    for name, t in tallies.items()},
         "scaling": sweep,
     })
+    if options.n_robots != 2:           # two-robot summaries stay those of earlier versions
+        summary["n_robots"] = options.n_robots
+        axes = slice_axes(options.n_robots, options.n_circles)
+        summary["slice_axes"] = {name: axes.label for name in slices} if axes else {}
     return summary
 
 
@@ -253,14 +328,16 @@ def _open(folder: RunFolder, restart: bool) -> str:
 
 
 def run_analysis(out: str | os.PathLike, resolution: int = 256, pairs: int = 10**6,
-                 seed: int = 0, n_circles: int = 3, *, targeted: int = 8192,
+                 seed: int = 0, n_circles: int = 3, *, n_robots: int = 2, targeted: int = 8192,
                  options: AnalysisOptions | None = None, paths_fn: PathsFn | None = None,
                  node_slice: bool = True, restart: bool = False, progress: bool = True,
                  segment_chunks: int = SEGMENT_CHUNKS, **changes: Any) -> AnalysisRun:
     """The analyzer's main job (``wedgejax analyze``): sample, measure, judge, summarize.
 
     Groups: ``slice`` (P_i over the flat picture of X, P_f = :data:`GENERIC_GOAL`, P_i
-    perturbed), ``node_slice`` (half the resolution, P_f = :data:`NODE_GOAL`), ``random``
+    perturbed), ``node_slice`` (half the resolution, P_f = :data:`NODE_GOAL`; for k ≠ 2 robots
+    both slices vary robots A and B, the others fixed, :func:`slice_configs`; none for
+    k = 1), ``random``
     (uniform pairs), ``vertex``, ``cross``, ``steep`` and, restricted to the domain, ``U``,
     ``V``, ``W`` (:func:`targeted_pairs`). Results are checkpointed in ``out`` and a rerun
     resumes; under ``jax.distributed`` the processes share the segments. Process 0 writes
@@ -273,9 +350,12 @@ def run_analysis(out: str | os.PathLike, resolution: int = 256, pairs: int = 10*
         pairs: random pairs over X × X.
         seed: the seed of every random draw.
         n_circles: the number n of circles.
+        n_robots: the number k of robots (1 … 26); the planner is the paper's for k = 2 and
+            :func:`~wedgejax.krobots.plan_paths_k` otherwise. In the manifest (a run is not
+            resumed with another k) and, for k ≠ 2, in the summary.
         targeted: pairs per targeted group.
         options: the analysis options (default: :class:`AnalysisOptions` with
-            ``adaptive=True``); ``n_circles`` overrides its own.
+            ``adaptive=True``); ``n_circles`` and ``n_robots`` override its own.
         paths_fn: the planner (default :func:`default_paths_fn`).
         node_slice: add the slice with a node-point P_f.
         restart: discard a run with other options found in ``out``.
@@ -290,17 +370,19 @@ def run_analysis(out: str | os.PathLike, resolution: int = 256, pairs: int = 10*
         ValueError: bad sizes, options or output folder (the message says which).
         OSError: the output folder cannot be written.
     """
-    options = (options or AnalysisOptions(adaptive=True)).replace(n_circles=n_circles, **changes)
-    _check_sizes(resolution, pairs, targeted, seed, options.n_circles)
-    n, segment = options.n_circles, options.chunk_size * int(segment_chunks)
+    _check_sizes(resolution, pairs, targeted, seed, n_circles, n_robots)
+    options = (options or AnalysisOptions(adaptive=True)).replace(
+        n_circles=n_circles, n_robots=int(n_robots), **changes)
+    n, k = options.n_circles, options.n_robots
+    segment = options.chunk_size * int(segment_chunks)
     job = dict(resolution=int(resolution), pairs=int(pairs), seed=int(seed),
                targeted=int(targeted), node_slice=bool(node_slice), segment_pairs=segment)
     folder = RunFolder(out, _manifest(options, paths_fn, **job))
     state, pid = _open(folder, restart), jax.process_index()
-    paths_fn = default_paths_fn(options.num_samples, n) if paths_fn is None else paths_fn
+    paths_fn = default_paths_fn(options.num_samples, n, k) if paths_fn is None else paths_fn
     k_samples, k_dirs = jax.random.split(jax.random.PRNGKey(int(seed)))
     groups, slices = _groups(int(resolution), int(pairs), int(targeted), n, node_slice,
-                             k_samples, options.chunk_size)
+                             k_samples, options.chunk_size, k)
     stages = _progress.Stages(len(groups) + 1, progress and pid == 0 and state != "done")
     t0 = time.perf_counter()
     timings = {} if state == "done" else _measure_groups(folder, groups, options, k_dirs,
@@ -317,19 +399,23 @@ def _conclude(folder: RunFolder, groups: list[_Group], slices: Mapping[str, tupl
               options: AnalysisOptions, job: Mapping[str, Any], k_dirs, paths_fn, state: str,
               timings: dict[str, float], stages: _progress.Stages, t0: float) -> AnalysisRun:
     """Process 0 after the measurements: gather, sweep, summarize, write ``summary.json``."""
-    n = options.n_circles
+    n, n_robots = options.n_circles, options.n_robots
     tallies, kept = _gather(folder, groups, job["segment_pairs"], slices)
-    runs = {name: (kept[name], res, text) for name, (text, res) in slices.items()}
+    axes = slice_axes(n_robots, n)
+    runs = {name: (kept[name], res, text) if axes is None else (kept[name], res, text, axes)
+            for name, (text, res) in slices.items()}
     if state == "done":
         return AnalysisRun(folder.read_summary(), runs, state)
     t1 = time.perf_counter()
     with stages.stage("scaling", len(SCALING_PAIRS) * len(SCALING_DELTAS)) as stage:
-        sweep = scaling(directions=options.directions, key=jax.random.fold_in(k_dirs, len(groups)),
+        sweep = scaling(scaling_pairs(n_robots), directions=options.directions,
+                        key=jax.random.fold_in(k_dirs, len(groups)),
                         paths_fn=paths_fn, n_circles=n, axis_circles=options.axis_circles,
                         chunk_size=options.chunk_size)
         stage.update(len(SCALING_PAIRS) * len(SCALING_DELTAS))
     timings["scaling"] = time.perf_counter() - t1
-    probe = Config.of([0, 1 % n], [0.25, 0.75])
+    probe = Config.of([0, 1 % n], [0.25, 0.75]) if n_robots == 2 else Config.of(
+        np.arange(n_robots) % n, np.arange(1, n_robots + 1) / (n_robots + 2))
     k = int(jax.eval_shape(paths_fn, probe, probe).angle.shape[-2])
     summary = _summary(tallies, groups, options, job, k, sweep, timings, slices)
     timings["total"] = time.perf_counter() - t0

@@ -27,13 +27,13 @@ import jax.numpy as jnp
 import numpy as np
 
 from .._jit import jit
-from .._planner import domain
-from .._space import Config, config_distance, status, vertex_distance
+from .._space import Config, config_distance, vertex_distance
 from .._status import Status
 from .._types import Array, Bool, Float, Int
 from ._directions import Directions, make_directions, twins
-from ._moves import endpoint_kind, move, restrict
-from ._options import AnalysisOptions
+from ._model import domain_of, endpoint_kind, status_of, tie
+from ._moves import move, restrict
+from ._options import CROSS_CENTER, AnalysisOptions
 
 __all__ = ["Layout", "Rows", "perturb", "compare", "judge", "chunk"]
 
@@ -48,7 +48,7 @@ class Layout(NamedTuple):
 
 
 class Rows(NamedTuple):
-    """Stage 1's output: flat Configs ``starts``, ``goals`` ``(G·rows, 2)`` to plan; per group
+    """Stage 1's output: flat Configs ``starts``, ``goals`` ``(G·rows, k)`` to plan; per group
     ``target`` ``(G, rows)``, the entry ``pair·nd + j`` of J(δ_j) a row's path counts for (−1: a
     base, padding, or a direction that does not count); ``base`` ``(G, rows)`` the row of that
     pair's base path; ``needed`` ``(G,)`` the reserve rows the group needs (more than the
@@ -66,38 +66,43 @@ class Rows(NamedTuple):
 
 def _moves(start: Config, goal: Config, index, key, deltas, explicit, opts: AnalysisOptions):
     """Every moved copy ``(C, nd, D)`` of both endpoints, which count, and the endpoint kinds."""
-    dtype, c, n = start.angle.dtype, start.shape[0], opts.n_circles
+    dtype, c, n, k = start.angle.dtype, start.shape[0], opts.n_circles, opts.n_robots
     if explicit is None:
         keys = jax.vmap(jax.random.fold_in, (None, 0))(key, index)
         dirs = jax.vmap(functools.partial(make_directions, num_random=opts.directions,
                                           n_circles=n, perturb=opts.mask, dtype=dtype,
-                                          axis_circles=opts.axis_circles))(keys)
+                                          axis_circles=opts.axis_circles, n_robots=k))(keys)
     else:
         dirs = jax.tree_util.tree_map(lambda x: jnp.broadcast_to(x, (c, *x.shape[-3:])),
                                       explicit)
     kinds = jnp.stack([endpoint_kind(start, n), endpoint_kind(goal, n)], -1)
     at_v = jnp.stack([start.angle == 0, goal.angle == 0], 1)
-    step = restrict(dirs.step, kinds, at_v) if opts.restricted else dirs.step
+    ties = [tie(cfg, n) if k != 2 else None for cfg in (start, goal)]
+    derived = None if k == 2 else jnp.stack(
+        [(jnp.arange(k) == t[1][:, None]) for t in ties], 1) & (kinds[..., None] == CROSS_CENTER)
+    step = restrict(dirs.step, kinds, at_v, derived) if opts.restricted else dirs.step
     step = step.astype(dtype) * jnp.asarray(opts.mask, dtype)[:, None]
     q = float(jnp.finfo(dtype).eps)
 
     def moved(cfg: Config, e: int):
         base = Config(cfg.circle[:, None, None, :], cfg.angle[:, None, None, :])
+        t = None if ties[e] is None else tuple(x[:, None, None] for x in ties[e])
         return move(base, step[:, None, :, e, :], dirs.circle[:, None, :, e, :],
-                    deltas[None, :, None], kinds[:, None, None, e], opts.restricted, q)
+                    deltas[None, :, None], kinds[:, None, None, e], opts.restricted, q, t)
 
     (ps, leave_s, block_s), (pg, leave_g, block_g) = moved(start, 0), moved(goal, 1)
-    ok = (status(ps, n) == Status.OK) & (status(pg, n) == Status.OK) & ~block_s & ~block_g
+    ok = (status_of(ps, n) == Status.OK) & (status_of(pg, n) == Status.OK) & ~block_s \
+        & ~block_g
     if opts.restricted:
         ok &= ~jnp.any(leave_s | leave_g, axis=-1)
-        ok &= domain(ps, pg, n, check=False) == domain(start, goal, n, check=False)[:, None, None]
+        ok &= domain_of(ps, pg, n) == domain_of(start, goal, n)[:, None, None]
     return ps, pg, ok, kinds
 
 
 def _pack(fixed_s: Config, fixed_g: Config, twin_s: Config, twin_g: Config, fixed_target,
           twin_target, *, width: int, reserve: int):
     """One group: its fixed rows, then its planned twin rows packed into the reserve."""
-    per_group = fixed_target.shape[0]
+    per_group, k = fixed_target.shape[0], fixed_s.angle.shape[-1]
     flat_target = twin_target.reshape(-1)
     kept = flat_target >= 0
     place = jnp.where(kept, jnp.cumsum(kept) - 1, reserve)            # reserve: dropped
@@ -106,7 +111,7 @@ def _pack(fixed_s: Config, fixed_g: Config, twin_s: Config, twin_g: Config, fixe
     take = jnp.maximum(source, 0)                                     # padding: row 0
 
     def rows(fixed: Config, twin: Config) -> Config:
-        return Config(*(jnp.concatenate([f.reshape(-1, 2), t.reshape(-1, 2)[take]])
+        return Config(*(jnp.concatenate([f.reshape(-1, k), t.reshape(-1, k)[take]])
                         for f, t in ((fixed.circle, twin.circle), (fixed.angle, twin.angle))))
 
     target = jnp.concatenate([fixed_target.reshape(-1),
@@ -126,7 +131,7 @@ def perturb(start: Config, goal: Config, index, key, deltas, explicit: Direction
     each planned δ), then ``layout.reserve`` rows holding, in order, its twin moves that are
     planned (padded with copies of its first twin move, which count for nothing).
     """
-    c, nd = start.shape[0], deltas.shape[0]
+    c, nd, k = start.shape[0], deltas.shape[0], start.angle.shape[-1]
     ps, pg, ok, kinds = _moves(start, goal, index, key, deltas.astype(start.angle.dtype),
                                explicit, opts)
     tw = twins(opts, explicit)
@@ -135,7 +140,7 @@ def perturb(start: Config, goal: Config, index, key, deltas, explicit: Direction
     sel = np.asarray(layout.planned)
     ps, pg, okp = (jax.tree_util.tree_map(lambda x: x[:, sel], y) for y in (ps, pg, ok))
 
-    def same(x):                                                      # (C, np, D, 2) → (…, T)
+    def same(x):                                                      # (C, np, D, k) → (…, T)
         return jnp.all(x[:, :, twin_moves] == x[:, :, twin], -1)
 
     planned = okp[:, :, twin_moves] & ~(okp[:, :, twin] & same(ps.circle) & same(ps.angle)
@@ -148,13 +153,13 @@ def perturb(start: Config, goal: Config, index, key, deltas, explicit: Direction
                                     jnp.where(okp[:, :, fixed], entry, -1).reshape(c, -1)], 1)
     twin_target = jnp.where(planned, entry, -1).reshape(c, -1)        # (C, np·T)
 
-    def fixed_rows(base: Config, moved: Config) -> Config:           # (C, width, 2)
-        return Config(*(jnp.concatenate([b[:, None], m[:, :, fixed].reshape(c, -1, 2)], 1)
+    def fixed_rows(base: Config, moved: Config) -> Config:           # (C, width, k)
+        return Config(*(jnp.concatenate([b[:, None], m[:, :, fixed].reshape(c, -1, k)], 1)
                         for b, m in ((base.circle, moved.circle), (base.angle, moved.angle))))
 
-    def twin_rows(moved: Config) -> Config:                          # (C, np·T, 2)
-        return Config(moved.circle[:, :, twin_moves].reshape(c, -1, 2),
-                      moved.angle[:, :, twin_moves].reshape(c, -1, 2))
+    def twin_rows(moved: Config) -> Config:                          # (C, np·T, k)
+        return Config(moved.circle[:, :, twin_moves].reshape(c, -1, k),
+                      moved.angle[:, :, twin_moves].reshape(c, -1, k))
 
     def group(x):
         return x.reshape(layout.groups, per_group, *x.shape[1:])
@@ -163,7 +168,7 @@ def perturb(start: Config, goal: Config, index, key, deltas, explicit: Direction
         _pack, width=width, reserve=layout.reserve))(*jax.tree_util.tree_map(group, (
             fixed_rows(start, ps), fixed_rows(goal, pg), twin_rows(ps), twin_rows(pg),
             fixed_target, twin_target)))
-    flat: tuple[Config, Config] = jax.tree_util.tree_map(lambda x: x.reshape(-1, 2),
+    flat: tuple[Config, Config] = jax.tree_util.tree_map(lambda x: x.reshape(-1, k),
                                                          (s_rows, g_rows))
     return Rows(*flat, target, base, needed, ok, kinds)
 
@@ -174,9 +179,9 @@ def compare(start: Config, goal: Config, paths: Config, rows: Rows, deltas,
     the endpoint kinds and the directions counted, for a chunk ``(C,)``."""
     n, c, nd = opts.n_circles, start.shape[0], rows.ok.shape[1]
     groups, width = rows.target.shape
-    k = paths.angle.shape[-2]
-    paths = Config(paths.circle.reshape(groups, width, k, 2),
-                   paths.angle.reshape(groups, width, k, 2))
+    samples, k = paths.angle.shape[-2:]
+    paths = Config(paths.circle.reshape(groups, width, samples, k),
+                   paths.angle.reshape(groups, width, samples, k))
     size = c // groups * nd
 
     def group_jumps(paths: Config, target, base):
@@ -187,14 +192,14 @@ def compare(start: Config, goal: Config, paths: Config, rows: Rows, deltas,
 
     jumps = jax.vmap(group_jumps)(paths, rows.target, rows.base).reshape(c, nd)
     jumps = jnp.where(jnp.isneginf(jumps), jnp.nan, jumps)              # NaN propagates
-    valid = (status(start, n) == Status.OK) & (status(goal, n) == Status.OK)
+    valid = (status_of(start, n) == Status.OK) & (status_of(goal, n) == Status.OK)
     # Predicted: a perturbed endpoint with exactly one robot within δ_2 of v (the detector's
     # resolution: an axis move carries a robot that close across v).
     d2 = deltas.astype(start.angle.dtype)[-1]
     near_v = jnp.stack([vertex_distance(start.angle), vertex_distance(goal.angle)], 1) <= d2
     predicted = jnp.any((jnp.sum(near_v, -1) == 1) & jnp.asarray(opts.mask), -1)
     return dict(jump=jumps, predicted=predicted & valid,
-                domain=domain(start, goal, n, check=False), kind=rows.kinds, valid=valid,
+                domain=domain_of(start, goal, n), kind=rows.kinds, valid=valid,
                 directions=jnp.sum(rows.ok, -1).astype(jnp.int32))
 
 

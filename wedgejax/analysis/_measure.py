@@ -14,7 +14,9 @@ import numpy as np
 from .._planner import plan_paths
 from .._space import Config
 from .._types import Array, Float
+from ..krobots import plan_paths_k
 from ._directions import Directions
+from ._model import robots_of
 from ._options import DELTAS, NUM_SAMPLES, AnalysisOptions
 from ._result import AnalysisResult
 from ._runner import run_chunks
@@ -22,38 +24,54 @@ from ._runner import run_chunks
 __all__ = ["jump", "analyze_pairs", "default_paths_fn", "PathsFn"]
 
 PathsFn = Callable[[Config, Config], Config]
-"""A planner ``(start, goal) → Config (N, K, 2)`` over a 1-D batch of pairs."""
+"""A planner ``(start, goal) → Config (N, K, k)`` over a 1-D batch of pairs."""
 
 
 @functools.cache
-def default_paths_fn(num_samples: int = NUM_SAMPLES, n_circles: int = 3) -> PathsFn:
-    """The library's planner as a ``paths_fn``: :func:`~wedgejax.plan_paths` without checks.
+def default_paths_fn(num_samples: int = NUM_SAMPLES, n_circles: int = 3, n_robots: int = 2
+                     ) -> PathsFn:
+    """The library's planner as a ``paths_fn``, without checks: for two robots the paper's
+    planner :func:`~wedgejax.plan_paths`, for any other k :func:`~wedgejax.krobots.plan_paths_k`.
 
     Cached, so repeated analyses reuse one compiled kernel.
 
     Args:
         num_samples: samples K per path.
         n_circles: the number n of circles.
+        n_robots: the number k of robots.
 
     Returns:
-        ``paths_fn(start, goal) → Config (N, K, 2)``.
+        ``paths_fn(start, goal) → Config (N, K, k)``.
     """
-    return functools.partial(plan_paths, num_samples=num_samples, n_circles=n_circles,
-                             route=None, check=False)
+    if n_robots == 2:
+        return functools.partial(plan_paths, num_samples=num_samples, n_circles=n_circles,
+                                 route=None, check=False)
+    return functools.partial(plan_paths_k, num_samples=num_samples, n_circles=n_circles,
+                             check=False)
 
 
 def _flat(start: Config, goal: Config) -> tuple[Config, Config, tuple[int, ...]]:
-    """Both endpoints broadcast and flattened to host Configs ``(N, 2)``; the batch shape."""
+    """Both endpoints broadcast and flattened to host Configs ``(N, k)``; the batch shape.
+
+    Raises:
+        TypeError: ``start`` or ``goal`` not a Config.
+        ValueError: no robot axis, or different numbers of robots.
+    """
     if not isinstance(start, Config) or not isinstance(goal, Config):
         raise TypeError("start and goal must be wedgejax.Config")
-    batch = jnp.broadcast_shapes(start.shape, goal.shape)
+    if np.ndim(start.angle) < 1 or np.ndim(goal.angle) < 1 or robots_of(start) < 1 \
+            or robots_of(goal) != robots_of(start):
+        raise ValueError(f"start and goal must have the same number k >= 1 of robots (the "
+                         f"last axis), got shapes {np.shape(start.angle)} and "
+                         f"{np.shape(goal.angle)}")
+    batch, k = jnp.broadcast_shapes(start.shape, goal.shape), robots_of(start)
 
     def flat(c: Config) -> Config:
         angle = jnp.asarray(c.angle)
         angle = angle if jnp.issubdtype(angle.dtype, jnp.floating) else angle.astype(float)
         return Config(np.asarray(jnp.broadcast_to(jnp.asarray(c.circle, jnp.int32),
-                                                  (*batch, 2)).reshape(-1, 2)),
-                      np.asarray(jnp.broadcast_to(angle, (*batch, 2)).reshape(-1, 2)))
+                                                  (*batch, k)).reshape(-1, k)),
+                      np.asarray(jnp.broadcast_to(angle, (*batch, k)).reshape(-1, k)))
 
     return flat(start), flat(goal), tuple(batch)
 
@@ -62,10 +80,14 @@ def _measure(start: Config, goal: Config, options: AnalysisOptions, key, paths_f
              explicit: Directions | None = None, index_offset: int = 0,
              update=None) -> AnalysisResult:
     s, g, _ = _flat(start, goal)
+    options = options.replace(n_robots=robots_of(s))
+    if explicit is not None and explicit.step.shape[-1] != options.n_robots:
+        raise ValueError(f"explicit directions move {explicit.step.shape[-1]} robots, the pairs "
+                         f"have {options.n_robots}")
     if not (0 <= index_offset and index_offset + s.shape[0] <= 2**32):
         raise ValueError(f"pair indices must fit 32 bits: index_offset {index_offset} with "
                          f"{s.shape[0]} pairs")
-    paths_fn = default_paths_fn(options.num_samples, options.n_circles) \
+    paths_fn = default_paths_fn(options.num_samples, options.n_circles, options.n_robots) \
         if paths_fn is None else paths_fn
     key = jax.random.PRNGKey(key) if isinstance(key, int | np.integer) else key
 
@@ -85,11 +107,12 @@ def analyze_pairs(start: Config, goal: Config, options: AnalysisOptions | None =
     into runs with matching offsets gives the same result.
 
     Args:
-        start, goal: the pairs (batch shapes broadcast; flattened in the result).
+        start, goal: the pairs (batch shapes broadcast; flattened in the result), k ≥ 1
+            robots (the last axis; ``options.n_robots`` follows it).
         options: the analysis options (default :class:`AnalysisOptions`), with at least two
             sizes δ.
         key: PRNG key or int seed.
-        paths_fn: the planner (default :func:`default_paths_fn`).
+        paths_fn: the planner (default :func:`default_paths_fn` for k robots).
         index_offset: the index of the first pair.
         **changes: fields of :class:`AnalysisOptions` to change, e.g. ``perturb="start"``.
 
@@ -98,7 +121,7 @@ def analyze_pairs(start: Config, goal: Config, options: AnalysisOptions | None =
 
     Raises:
         TypeError: ``start`` or ``goal`` not a Config.
-        ValueError: bad options, or fewer than two sizes δ.
+        ValueError: bad options, fewer than two sizes δ, or endpoints of different k.
     """
     options = (options or AnalysisOptions()).replace(**changes)
     if len(options.deltas) < 2:
@@ -116,11 +139,11 @@ def jump(start: Config, goal: Config, delta: float | Sequence[float] = DELTAS,
     pair is invalid, or whose motion could collide, are skipped; NaN where none is left.
 
     Args:
-        start, goal: the pairs (batch shapes broadcast).
+        start, goal: the pairs (batch shapes broadcast), k ≥ 1 robots (the last axis).
         delta: one size δ (result ``(*batch,)``) or a decreasing sequence
             (``(*batch, len)``).
         directions: random directions on top of the axis moves of :func:`make_directions`,
-            or explicit :class:`Directions` ``(D, 2, 2)`` for all pairs.
+            or explicit :class:`Directions` ``(D, 2, k)`` for all pairs.
         key: PRNG key or int seed; sample k uses ``fold_in(key, k)``.
         paths_fn: the planner (default :func:`default_paths_fn`).
         n_circles: the number n of circles.
@@ -132,7 +155,8 @@ def jump(start: Config, goal: Config, delta: float | Sequence[float] = DELTAS,
 
     Raises:
         TypeError: ``start`` or ``goal`` not a Config.
-        ValueError: bad options.
+        ValueError: bad options, endpoints of different k, or explicit directions of
+            another k.
     """
     scalar = np.ndim(delta) == 0
     explicit = directions if isinstance(directions, Directions) else None

@@ -9,10 +9,10 @@ from __future__ import annotations
 
 import jax.numpy as jnp
 
-from .._planner import is_node_point
 from .._space import Config
-from .._types import Array, Int
-from ._options import CROSS_CENTER, GENERIC, JPOINT
+from ..krobots._config import pair_indices
+from ._model import endpoint_kind
+from ._options import CROSS_CENTER, JPOINT
 
 __all__ = ["endpoint_kind", "restrict", "move"]
 
@@ -22,67 +22,92 @@ def _signed(angle):
     return jnp.where(angle <= 0.5, angle, angle - 1.0)
 
 
-def endpoint_kind(cfg: Config, n_circles: int) -> Int[Array, "*batch"]:
-    """GENERIC, JPOINT (exactly one robot at v) or CROSS_CENTER (a node point otherwise)."""
-    at_v = cfg.angle == 0
-    one_at_v = at_v[..., 0] ^ at_v[..., 1]
-    node = is_node_point(cfg, n_circles)
-    return jnp.where(one_at_v, JPOINT, jnp.where(node, CROSS_CENTER, GENERIC)).astype(jnp.int32)
-
-
-def restrict(step, kinds, at_v):
+def restrict(step, kinds, at_v, derived=None):
     """Restricted directions: a robot at v of a j-point preimage stays there; renormalize.
 
-    ``step`` ``(C, D, 2, 2)``, ``kinds`` ``(C, 2)``, ``at_v`` ``(C, 2, 2)``. At a cross-center
-    preimage B's step is derived from A's in :func:`move`, so only A's entry counts for the
-    sup-norm, which is brought back to 1.
+    ``step`` ``(C, D, 2, k)``, ``kinds`` ``(C, 2)``, ``at_v`` ``(C, 2, k)``. At a cross-center
+    preimage one robot's step is derived from another's in :func:`move` (for k = 2, B from A;
+    otherwise ``derived`` ``(C, 2, k)`` marks the follower of a tie, :func:`tie`), so it does
+    not count for the sup-norm, which is brought back to 1. For k = 1 the robot of a node
+    point off v (at a pole) stays there too.
     """
-    fixed = (kinds[..., None] == JPOINT) & at_v                       # (C, 2, 2)
+    k = step.shape[-1]
+    fixed = (kinds[..., None] == JPOINT) & at_v                       # (C, 2, k)
+    if k == 1:
+        fixed |= (kinds[..., None] == CROSS_CENTER)
     step = jnp.where(fixed[:, None], 0.0, step)
-    derived = (kinds[..., None] == CROSS_CENTER) & (jnp.arange(2) == 1)
+    if derived is None:
+        derived = (kinds[..., None] == CROSS_CENTER) & (jnp.arange(k) == 1)
     norm = jnp.max(jnp.abs(jnp.where(derived[:, None], 0.0, step)), axis=(-2, -1),
                    keepdims=True)
     return step / jnp.where(norm > 0, norm, 1.0)
 
 
-def move(cfg: Config, step, circle, delta, kind, restricted: bool, q: float):
+def _follow(s, s_new, kind, tie, q: float):
+    """Restricted moves at a tie d̃₁ = d̃₂ of k ≠ 2 robots: the follower keeps its side and
+    the tie, exactly (distances on the lattice of :func:`tie`)."""
+    leader, follower, c_l, c_f = (jnp.asarray(x)[..., None] for x in tie)
+    robots = jnp.arange(s.shape[-1])
+    lead_new = jnp.take_along_axis(s_new, leader, -1)
+    unit_l, unit_f = c_f.astype(s.dtype) * q, c_l.astype(s.dtype) * q
+    j = jnp.round(jnp.abs(lead_new) / unit_l)
+    side = jnp.sign(jnp.take_along_axis(s, jnp.maximum(follower, 0), -1))
+    on = (kind == CROSS_CENTER)[..., None] & (follower >= 0)
+    s_new = jnp.where(on & (robots == leader), jnp.sign(lead_new) * j * unit_l, s_new)
+    return jnp.where(on & (robots == follower), side * j * unit_f, s_new)
+
+
+def _blocked(cfg: Config, s, s_new, new_circle, leaves):
+    """Per robot pair (i < j): the motion may collide (:func:`move`); any pair blocks."""
+    i, j = pair_indices(s.shape[-1])
+
+    def at(x, r):
+        return x[..., r]
+
+    gap = jnp.mod(at(cfg.angle, j) - at(cfg.angle, i) + 0.5, 1.0) - 0.5
+    gap_new = gap + (at(s_new, j) - at(s, j)) - (at(s_new, i) - at(s, i))
+    one_circle = (at(cfg.circle, i) == at(cfg.circle, j)) & (
+        at(new_circle, i) == at(cfg.circle, i)) & (at(new_circle, j) == at(cfg.circle, j))
+    touch = leaves | (s == 0) | (s_new == 0)
+    blocked = (one_circle & (gap * gap_new <= 0)) | (at(touch, i) & at(touch, j))
+
+    def behind(circ, pos, r, o):
+        """Robot o on robot r's circle, on its side, nearer to v."""
+        return (at(circ, o) == at(circ, r)) & (at(pos, o) * at(pos, r) > 0) \
+            & (jnp.abs(at(pos, r)) > jnp.abs(at(pos, o)))
+
+    for r, o in ((i, j), (j, i)):
+        blocked |= at(leaves, r) & (behind(cfg.circle, s, r, o) | behind(new_circle, s_new, r, o))
+    return jnp.any(blocked, axis=-1)
+
+
+def move(cfg: Config, step, circle, delta, kind, restricted: bool, q: float, tie=None):
     """Move each robot by the signed length ``delta·step`` along Γ (a motion of length ≤ δ).
 
     A robot that leaves v or reaches/crosses it continues on ``circle`` (then θ' = s' mod 1 with
-    s' its new signed position). Restricted: at a cross-center preimage B stays on its side
-    with |s'_B| = |s'_A|, rounded to a multiple of ``q`` so that α' = β' exactly.
+    s' its new signed position). Restricted: at a cross-center preimage of two robots B stays
+    on its side with |s'_B| = |s'_A|, rounded to a multiple of ``q`` so that α' = β' exactly;
+    for k ≠ 2 robots the follower of ``tie`` (:func:`~wedgejax.analysis._model.tie`, required
+    then) keeps the tie d̃₁ = d̃₂ exactly in the same way.
 
-    Returns ``(moved, leaves, blocked)``, ``leaves`` ``(..., 2)`` True where a robot left,
-    reached or crossed v, ``blocked`` ``(...)`` True where the motion (both robots at constant
-    speed along their moves) may collide, so that the perturbed pair is close in the metric but
-    not along X (it is skipped): both robots are at v at some time; on one circle their order
-    flips (a swap across the diagonal Δ); or a robot passing v enters or leaves a circle on the
-    side where the other robot sits nearer to v.
+    Returns ``(moved, leaves, blocked)``, ``leaves`` ``(..., k)`` True where a robot left,
+    reached or crossed v, ``blocked`` ``(...)`` True where the motion (every robot at constant
+    speed along its move) may collide, so that the perturbed pair is close in the metric but
+    not along X (it is skipped). A pair of robots blocks when both are at v at some time; on
+    one circle their order flips (a swap across the diagonal Δ); or one passing v enters or
+    leaves a circle on the side where the other sits nearer to v.
     """
     s = _signed(cfg.angle)
     s_new = s + delta[..., None] * step
-    if restricted:
+    if restricted and s.shape[-1] == 2:
         a = jnp.round(jnp.abs(s_new[..., 0]) / q) * q
         cc = jnp.stack([jnp.sign(s_new[..., 0]) * a, jnp.sign(s[..., 1]) * a], -1)
         s_new = jnp.where((kind == CROSS_CENTER)[..., None], cc, s_new)
+    elif restricted:
+        s_new = _follow(s, s_new, kind, tie, q)
     moved = s_new != s
     leaves = moved & ((s == 0) | (s * s_new <= 0))
     angle = jnp.mod(s_new, 1.0)
     angle = jnp.where(angle >= 1.0, 0.0, angle).astype(cfg.angle.dtype)
     new_circle = jnp.where(leaves, circle, cfg.circle)
-    gap = jnp.mod(cfg.angle[..., 1] - cfg.angle[..., 0] + 0.5, 1.0) - 0.5
-    gap_new = gap + (s_new[..., 1] - s[..., 1]) - (s_new[..., 0] - s[..., 0])
-    one_circle = (cfg.circle[..., 0] == cfg.circle[..., 1]) & jnp.all(
-        new_circle == cfg.circle, -1)
-    touch = leaves | (s == 0) | (s_new == 0)
-    blocked = (one_circle & (gap * gap_new <= 0)) | (touch[..., 0] & touch[..., 1])
-
-    def behind(circ, pos, r):
-        """The other robot on robot r's circle, on its side, nearer to v."""
-        o = 1 - r
-        return (circ[..., o] == circ[..., r]) & (pos[..., o] * pos[..., r] > 0) \
-            & (jnp.abs(pos[..., r]) > jnp.abs(pos[..., o]))
-
-    for r in range(2):
-        blocked |= leaves[..., r] & (behind(cfg.circle, s, r) | behind(new_circle, s_new, r))
-    return Config(new_circle, angle), leaves, blocked
+    return Config(new_circle, angle), leaves, _blocked(cfg, s, s_new, new_circle, leaves)

@@ -49,6 +49,9 @@ class AnalysisOptions:
         directions: random directions on top of the axis moves (:func:`make_directions`).
         axis_circles: circles per robot of the axis moves, 1 … ``n_circles``.
         n_circles: the number n of circles of Γ (at least 2).
+        n_robots: the number k of robots (at least 1): the last axis of every Config. k = 2 is
+            the paper's planner and its domains; any other k the planner and domains of
+            :mod:`wedgejax.krobots`.
         num_samples: samples K per path of the default planner.
         chunk_size: pairs per chunk (at least 1).
         perturb: ``"both"``, ``"start"`` or ``"goal"``: which endpoints move.
@@ -66,6 +69,7 @@ class AnalysisOptions:
     directions: int = 4
     axis_circles: int = AXIS_CIRCLES
     n_circles: int = 3
+    n_robots: int = 2
     num_samples: int = NUM_SAMPLES
     chunk_size: int = CHUNK_SIZE
     perturb: str = "both"
@@ -79,7 +83,8 @@ class AnalysisOptions:
                 deltas, reverse=True) or len(set(deltas)) != len(deltas):
             raise ValueError(f"deltas must be positive and decreasing, got {self.deltas}")
         object.__setattr__(self, "deltas", deltas)
-        for name in ("directions", "axis_circles", "n_circles", "num_samples", "chunk_size"):
+        for name in ("directions", "axis_circles", "n_circles", "n_robots", "num_samples",
+                     "chunk_size"):
             if not _is_int(getattr(self, name)):
                 raise TypeError(f"{name} must be an int, got {getattr(self, name)!r}")
             object.__setattr__(self, name, int(getattr(self, name)))
@@ -88,7 +93,8 @@ class AnalysisOptions:
         if not 1 <= self.axis_circles <= self.n_circles:
             raise ValueError(f"axis_circles must be in 1 … {self.n_circles}, "
                              f"got {self.axis_circles}")
-        for name, low in (("directions", 0), ("num_samples", 2), ("chunk_size", 1)):
+        for name, low in (("directions", 0), ("n_robots", 1), ("num_samples", 2),
+                          ("chunk_size", 1)):
             if getattr(self, name) < low:
                 raise ValueError(f"{name} must be >= {low}, got {getattr(self, name)}")
         if self.perturb not in PERTURB:
@@ -106,21 +112,27 @@ class AnalysisOptions:
 
     @property
     def num_directions(self) -> int:
-        """D, the directions of one pair: ``4·axis_circles·(endpoints moved) + directions``."""
-        return 4 * self.axis_circles * sum(self.mask) + self.directions
+        """D, the directions of one pair: ``2·k·axis_circles·(endpoints moved) + directions``."""
+        return 2 * self.n_robots * self.axis_circles * sum(self.mask) + self.directions
 
     def for_kernel(self) -> AnalysisOptions:
         """The options the kernel depends on, the others at their defaults (one compilation
         serves every δ, chunk size and verdict threshold)."""
         return AnalysisOptions(directions=self.directions, axis_circles=self.axis_circles,
-                               n_circles=self.n_circles, perturb=self.perturb,
-                               restricted=self.restricted)
+                               n_circles=self.n_circles, n_robots=self.n_robots,
+                               perturb=self.perturb, restricted=self.restricted)
 
     def replace(self, **changes: Any) -> AnalysisOptions:
         """A copy with ``changes`` (validated again)."""
         return dataclasses.replace(self, **changes)
 
     def to_json(self) -> dict[str, Any]:
-        """The options as JSON values (the manifest of a checkpointed run)."""
+        """The options as JSON values (the manifest of a checkpointed run).
+
+        ``n_robots`` is left out when it is 2, so two-robot manifests are those of runs made
+        before k robots were supported (and such a run resumes); any other k is listed, so a
+        run is never resumed with another number of robots.
+        """
         return {f.name: (list(v) if isinstance(v := getattr(self, f.name), tuple) else v)
-                for f in dataclasses.fields(self)}
+                for f in dataclasses.fields(self)
+                if not (f.name == "n_robots" and self.n_robots == 2)}

@@ -11,6 +11,7 @@ import numpy as np
 
 from .._space import Config
 from .._types import Array, Bool, Float, Host, Int
+from ._model import text
 from ._options import CROSS_CENTER, DELTAS
 
 __all__ = ["AnalysisResult", "Tally", "summarize"]
@@ -22,14 +23,15 @@ class AnalysisResult:
     """Per-sample measurements of a batch of pairs (a pytree; leaves are host arrays).
 
     Attributes:
-        start, goal: the pairs, Config ``(N, 2)``.
+        start, goal: the pairs, Config ``(N, k)``.
         jump: float ``(N, len(deltas))`` J(δ) at each δ (NaN: an invalid pair, no direction
             left, NaN paths from the planner, or a size not measured).
         discontinuous: bool ``(N,)`` the verdict (:func:`~wedgejax.analysis.judge`).
         predicted: bool ``(N,)`` on the predicted set: a perturbed endpoint has exactly one robot
             within δ_2 of v (the grid's θ = 0 lines exactly).
         domain: int ``(N,)`` 0 = U', 1 = V', 2 = W' (:func:`~wedgejax.domain`).
-        kind: int ``(N, 2)`` kind of P_i and P_f: GENERIC, JPOINT, CROSS_CENTER.
+        kind: int ``(N, 2)`` kind of P_i and P_f: GENERIC, JPOINT, CROSS_CENTER (for k ≠ 2
+            robots: a node point with v empty, the preimage of a v-empty vertex of G).
         valid: bool ``(N,)`` a valid pair (not a skipped collision point).
         directions: int ``(N, len(deltas))`` directions counted (valid perturbed pairs).
         perturbed: bool ``(N, 2)`` which endpoints were perturbed.
@@ -139,7 +141,7 @@ class Tally:
             counts[f"{name}_samples"] = mask.sum()
 
         def texts(mask):
-            return [f"P_i={result.start[int(i)]} P_f={result.goal[int(i)]}"
+            return [f"P_i={text(result.start[int(i)])} P_f={text(result.goal[int(i)])}"
                     for i in np.flatnonzero(mask)[:examples]]
 
         return Tally(tuple(result.deltas), {k: int(counts[k]) for k in _COUNTS}, max_ratio,
@@ -188,9 +190,10 @@ def summarize(result: AnalysisResult, examples: int = 10) -> dict[str, Any]:
     (v, v)), ``planner_failures`` (NaN paths of a valid pair), and up to ``examples``
     ``false_positives`` / ``false_negatives`` as text. ``removable_max_ratio``: the largest
     J(δ_2)/δ_2 at cross-center preimages (a perturbed endpoint of that kind, off the predicted
-    set). ``U``, ``V``, ``W``: the largest J(δ_2)/δ_2 of the restricted perturbations of pairs
-    in that domain. ``*_by_delta`` give the same maxima at every δ, over the pairs measured at
-    that δ; ``measured_by_delta`` counts the samples measured at each δ.
+    set; for k ≠ 2 robots the preimages of v-empty vertices). ``U``, ``V``, ``W``: the largest
+    J(δ_2)/δ_2 of the restricted perturbations of pairs in that domain. ``*_by_delta`` give
+    the same maxima at every δ, over the pairs measured at that δ; ``measured_by_delta``
+    counts the samples measured at each δ.
 
     Args:
         result: the per-pair results.

@@ -38,7 +38,7 @@ from ._result import AnalysisResult
 __all__ = ["run_chunks", "num_chunks"]
 
 PairsFn = Callable[[int, int], tuple[Config, Config]]
-"""``pairs(lo, hi)``: the pairs of indices lo … hi − 1 as host Configs ``(hi − lo, 2)``."""
+"""``pairs(lo, hi)``: the pairs of indices lo … hi − 1 as host Configs ``(hi − lo, k)``."""
 
 
 @functools.cache
@@ -87,7 +87,7 @@ class _Kernel:
         """Start the kernel on up to ``width`` pairs (host arrays), padded to ``width``."""
         n = start.shape[0]
         take = np.minimum(np.arange(width), max(n - 1, 0))
-        arrays = [x[take] if n else np.zeros((width, 2), x.dtype)
+        arrays = [x[take] if n else np.zeros((width, x.shape[-1]), x.dtype)
                   for x in (start.circle, goal.circle, start.angle, goal.angle)]
         index = np.asarray(index, np.uint32)[take] if n else np.zeros(width, np.uint32)
         cs, cg, as_, ag = (jax.device_put(x, self.batch) for x in arrays)
@@ -167,7 +167,7 @@ def run_chunks(pairs: PairsFn, num: int, options: AnalysisOptions, key, paths_fn
         options: the analysis options.
         key: the PRNG key of the directions; pair k uses ``fold_in(key, index_offset + k)``.
         paths_fn: the planner.
-        explicit: explicit directions ``(D, 2, 2)`` for every pair, if any.
+        explicit: explicit directions ``(D, 2, k)`` for every pair, if any.
         index_offset: the index of pair 0.
         todo: the chunks to run (default all), in increasing order.
         update: called with the number of pairs of each chunk measured at δ_2.

@@ -1,7 +1,8 @@
-"""Samplers of pairs (P_i, P_f) ∈ X × X for the continuity analyzer.
+"""Samplers of pairs (P_i, P_f) ∈ X × X for the continuity analyzer, for k robots.
 
 - :func:`slice_grid`: one endpoint fixed, the other over the flat picture of X (all n² squares,
   ``resolution`` points per square side, θ = k/R, so the vertex lines θ = 0 are sampled exactly);
+  for k ≠ 2 robots two robots' angles vary and the others stay fixed (:class:`SliceAxes`);
 - :func:`random_pairs`: uniform over X × X (uniform circle, uniform angle per robot);
 - :func:`targeted_pairs`: the predicted set and its neighbours — exactly one robot at v, the
   cross-center preimages α = β, pairs near (v, v), and pairs whose endpoints are node points
@@ -14,6 +15,7 @@ how many samples are drawn with it, on the chunking, or on the device count.
 from __future__ import annotations
 
 import functools
+from typing import NamedTuple
 
 import jax
 import jax.numpy as jnp
@@ -21,9 +23,12 @@ import numpy as np
 
 from .._space import Config, collides
 from .._types import Array, Bool, Int
+from ..krobots import status_k
+from ..krobots._config import LETTERS
+from ._model import robots_of
 
 __all__ = ["slice_grid", "random_pairs", "targeted_pairs", "TARGETS", "GENERIC_GOAL",
-           "NODE_GOAL", "STEEP_RANGE", "CROSS_RANGE"]
+           "NODE_GOAL", "STEEP_RANGE", "CROSS_RANGE", "SliceAxes", "slice_configs"]
 
 GENERIC_GOAL = "A=2:0.35,B=3:0.80"
 """The documented generic P_f of the slice maps: different circles, α = 0.35 ≠ β = 0.2, both
@@ -46,18 +51,110 @@ CROSS_RANGE = (1e-3, 0.5)
 sizes δ ≤ 10⁻³ cannot bring both robots to v (the corner (v, v) is not in X)."""
 
 
-def slice_grid(goal: Config, resolution: int = 256, n_circles: int = 3
+class SliceAxes(NamedTuple):
+    """Which robots a slice of k ≠ 2 robots varies, and where the others stay.
+
+    Attributes:
+        robots: the robots on the x and y axes (0-based).
+        fixed: the other robots of P_i as ``C=1:0.5`` text (circles from 1).
+    """
+
+    robots: tuple[int, int]
+    fixed: str
+
+    @property
+    def label(self) -> str:
+        """``"angles of robots A and B; robot C fixed at C=1:0.5"``."""
+        x, y = (LETTERS[r] for r in self.robots)
+        others = [item.split("=")[0] for item in self.fixed.split(",") if item]
+        held = (f"; robot{'s' if len(others) > 1 else ''} {', '.join(others)} fixed at "
+                f"{self.fixed}") if others else ""
+        return f"angles of robots {x} and {y}{held}"
+
+
+def slice_configs(n_robots: int, n_circles: int = 3) -> tuple[str, str, str]:
+    """The slices' configurations of ``wedgejax analyze`` for k robots, as text.
+
+    Returns ``(generic goal, node-point goal, P_i)``: for k = 2 :data:`GENERIC_GOAL`,
+    :data:`NODE_GOAL` and ``""``. For k ≠ 2 robot i of the goal is on circle i + 2 (mod n,
+    from 1) at θ = frac(0.35 + 0.45·i) (for k = 3, n = 3 ``A=2:0.35,B=3:0.8,C=1:0.25``, no
+    node point: its least normalized distances 0.4 and 0.5 differ); the node-point goal is
+    the same with robot A at v (a j-point preimage, so the slice shows V' and W'); the robots
+    i ≥ 2 of P_i stay on circle i − 1 (mod n, from 1) at θ = 0.5 − 0.1·⌊(i − 2)/n⌋ (k = 3:
+    ``C=1:0.5``, C at the pole of circle 1).
+
+    Raises:
+        ValueError: k = 1 (a slice moves two robots) or k > 26.
+    """
+    k, n = int(n_robots), int(n_circles)
+    if k == 2:
+        return GENERIC_GOAL, NODE_GOAL, ""
+    if not 2 <= k <= len(LETTERS):
+        raise ValueError(f"a slice varies two robots' angles: it needs 2 … 26 robots, got {k}")
+    angle = [round((0.35 + 0.45 * i) % 1.0, 6) for i in range(k)]
+    goal = ",".join(f"{LETTERS[i]}={(i + 1) % n + 1}:{angle[i]:g}" for i in range(k))
+    node = ",".join(f"{LETTERS[i]}={(i + 1) % n + 1}:{0.0 if i == 0 else angle[i]:g}"
+                    for i in range(k))
+    fixed = ",".join(f"{LETTERS[i]}={(i - 2) % n + 1}:{0.5 - 0.1 * ((i - 2) // n):g}"
+                     for i in range(2, k))
+    return goal, node, fixed
+
+
+def slice_grid(goal: Config, resolution: int = 256, n_circles: int = 3, *,
+               start: Config | None = None, robots: tuple[int, int] = (0, 1)
                ) -> tuple[Config, Config, Bool[np.ndarray, " N"]]:
     """The flat picture of X as starts P_i, with the fixed ``goal`` P_f.
 
-    Square (i, j) holds θ_A = a/R on circle i (x axis) and θ_B = b/R on circle j (y axis),
-    a, b = 0 … R−1. Samples are in row-major image order: row ``j·R + b``, column ``i·R + a``
-    (``origin="lower"``). Returns ``(start, goal, valid)``: ``valid`` is False at the skipped
-    collision points (the diagonal of the squares (i, i) and the corner (v, v) of every square).
+    Square (i, j) holds θ_x = a/R on circle i (x axis) and θ_y = b/R on circle j (y axis),
+    a, b = 0 … R−1, for the robots ``robots = (x, y)`` (A and B by default); any other robot
+    of P_i sits where ``start`` puts it. Samples are in row-major image order: row ``j·R + b``,
+    column ``i·R + a`` (``origin="lower"``). Returns ``(start, goal, valid)``: ``valid`` is
+    False at the skipped collision points (for two robots the diagonal of the squares (i, i)
+    and the corner (v, v) of every square; for more, also where x or y meets a fixed robot).
+
+    Args:
+        goal: P_f, a Config ``(k,)``.
+        resolution: R ≥ 1.
+        n_circles: n.
+        start: for k ≠ 2 robots, a Config ``(k,)`` holding the fixed robots of P_i (its
+            entries for ``robots`` are ignored); unused for two robots.
+        robots: the two robots that vary (distinct, 0 … k − 1).
+
+    Raises:
+        ValueError: R < 1; k = 1; bad ``robots``; ``start`` missing or of another k.
     """
-    r, n = int(resolution), int(n_circles)
+    r, n, k = int(resolution), int(n_circles), robots_of(goal)
     if r < 1:
         raise ValueError(f"resolution must be >= 1, got {resolution}")
+    if k == 2 and tuple(robots) == (0, 1):
+        return _slice_two(goal, r, n)
+    x, y = (int(i) for i in robots)
+    if k < 2 or x == y or not (0 <= x < k and 0 <= y < k):
+        raise ValueError(f"a slice varies two distinct robots of 0 … k − 1; got robots "
+                         f"{tuple(robots)} of k = {k}")
+    if start is None and k > 2:
+        raise ValueError("a slice of more than two robots needs start= for the fixed robots")
+    base = goal if start is None else start
+    if robots_of(base) != k:
+        raise ValueError(f"start has {robots_of(base)} robots, the goal {k}")
+    theta = np.arange(r) / r
+    row_circle, row_angle = np.repeat(np.arange(n), r), np.tile(theta, n)
+    cx, cy = np.meshgrid(row_circle, row_circle)
+    tx, ty = np.meshgrid(row_angle, row_angle)
+    dtype = jnp.result_type(float)
+    circle = np.broadcast_to(np.asarray(base.circle, np.int32), (cx.size, k)).copy()
+    angle = np.broadcast_to(np.asarray(base.angle, dtype), (cx.size, k)).copy()
+    circle[:, x], circle[:, y] = cx.ravel(), cy.ravel()
+    angle[:, x], angle[:, y] = tx.ravel(), ty.ravel()
+    start_cfg = Config.of(circle, angle.astype(dtype))
+    goal = Config.of(np.asarray(goal.circle), jnp.asarray(goal.angle, dtype))
+    goal = Config(jnp.broadcast_to(goal.circle, circle.shape),
+                  jnp.broadcast_to(goal.angle, circle.shape))
+    return start_cfg, goal, np.asarray(status_k(start_cfg, n) == 0)
+
+
+def _slice_two(goal: Config, r: int, n: int) -> tuple[Config, Config, np.ndarray]:
+    """:func:`slice_grid` of two robots, A on the x axis and B on the y axis."""
     theta = np.arange(r) / r
     row_circle, row_angle = np.repeat(np.arange(n), r), np.tile(theta, n)     # robot B (y)
     col_circle, col_angle = row_circle, row_angle                             # robot A (x)
@@ -157,49 +254,170 @@ def _pair(u, kind: str, n: int) -> tuple[Config, Config]:
     return pick(s, g), pick(g, s)
 
 
-@functools.partial(jax.jit, static_argnames=("kind", "n_circles"))
-def _pairs(key, index: Int[Array, " N"], kind: str, n_circles: int) -> tuple[Config, Config]:
+# -- k ≠ 2 robots: each endpoint from a block of 3k + 7 uniform numbers ------------------------
+
+def _valid_k(cfg: Config, n: int) -> Config:
+    """``cfg`` where valid, else robot i on circle i mod n at θ = (i + 1)/(k + 2) (valid: the
+    angles differ and none is 0). A collision has probability ~k²·2⁻²³ per uniform draw."""
+    k = cfg.angle.shape[-1]
+    ok = (status_k(cfg, n) == 0)[..., None]
+    stand_in = jnp.arange(1, k + 1, dtype=cfg.angle.dtype) / (k + 2)
+    return Config(jnp.where(ok, cfg.circle, jnp.arange(k, dtype=jnp.int32) % n),
+                  jnp.where(ok, cfg.angle, stand_in))
+
+
+def _generic_k(u, n, k) -> Config:
+    """Uniform circles and angles θ ∈ [0, 1) (2k numbers)."""
+    return Config(_circle(u[:k], n), u[k:2 * k])
+
+
+def _off_v_k(u, n, k, low) -> Config:
+    """Uniform circles and sides, distances to v uniform in [low, ½] (3k numbers)."""
+    dist = low + (0.5 - low) * u[k:2 * k]
+    return Config(_circle(u[:k], n), _sides(dist, u[2 * k:3 * k]))
+
+
+def _vertex_k(u, n, k) -> Config:
+    """Exactly one robot at v (uniform), the others uniform off v (2k + 1 numbers)."""
+    g = _generic_k(u, n, k)
+    at_v = jnp.arange(k) == _circle(u[2 * k], k)
+    return Config(g.circle, jnp.where(at_v, 0.0, jnp.where(g.angle == 0, 0.5, g.angle)))
+
+
+def _occupancy(cfg: Config, n: int):
+    """m + 1 per robot of a configuration with every robot off v."""
+    same = cfg.circle[:, None] == cfg.circle[None, :]
+    return jnp.sum(same, -1).astype(jnp.int32) + 1
+
+
+def _tie_k(u, n, k) -> Config:
+    """A v-empty vertex preimage: the two least normalized distances tie exactly (3k numbers).
+
+    Drawn off v at distances ≥ 10⁻³·(k + 1)/2; the robot of second-least d̃ is moved towards v
+    on its side (to the other side if it shares the leader's), onto the lattice of
+    :func:`~wedgejax.analysis._model.tie`, so the follower is ≥ 10⁻³ from v. For k = 1 the
+    robot sits at its pole (d̃ = 1).
+    """
+    if k == 1:
+        return Config(_circle(u[:1], n), jnp.full((1,), 0.5, u.dtype))
+    g = _off_v_k(u, n, k, CROSS_RANGE[0] * (k + 1) / 2)
+    occ = _occupancy(g, n)
+    dist = jnp.minimum(g.angle, 1.0 - g.angle)
+    d = occ.astype(u.dtype) * dist
+    lead = jnp.argmin(d)
+    follow = jnp.argmin(jnp.where(jnp.arange(k) == lead, jnp.inf, d))
+    gcd = jnp.gcd(occ[lead], occ[follow])
+    c_l, c_f = (occ[lead] // gcd).astype(u.dtype), (occ[follow] // gcd).astype(u.dtype)
+    q = _quantum(u.dtype)
+    j = jnp.maximum(jnp.round(dist[lead] / (c_f * q)), 1.0)
+    lead_first = g.angle[lead] <= 0.5
+    flip = (g.circle[lead] == g.circle[follow]) & (lead_first == (g.angle[follow] <= 0.5))
+    first = jnp.where(flip, ~lead_first, g.angle[follow] <= 0.5)
+    angle = g.angle.at[lead].set(jnp.where(lead_first, j * c_f * q, 1.0 - j * c_f * q))
+    angle = angle.at[follow].set(jnp.where(first, j * c_l * q, 1.0 - j * c_l * q))
+    return Config(g.circle, angle)
+
+
+def _steep_k(u, n, k) -> Config:
+    """Two robots (uniform) on different circles near v (:data:`STEEP_RANGE`, log-uniform), the
+    others off v as :func:`_off_v_k`; for k = 1 the robot near v (3k + 6 numbers)."""
+    g = _off_v_k(u, n, k, STEEP_RANGE[1])
+    a = _circle(u[3 * k], k)
+    b = jnp.mod(a + 1 + _circle(u[3 * k + 1], max(k - 1, 1)), k)
+    lo, hi = np.log(STEEP_RANGE[0]), np.log(STEEP_RANGE[1])
+    dist = jnp.exp(lo + (hi - lo) * u[3 * k + 2:3 * k + 4])
+    near = _sides(dist, u[3 * k + 4:3 * k + 6])
+    circle = g.circle.at[b].set(_other_circle(g.circle[a], u[3 * k + 6], n)) if k > 1 \
+        else g.circle
+    angle = g.angle.at[b].set(near[1]).at[a].set(near[0]) if k > 1 else g.angle.at[a].set(near[0])
+    return Config(circle, angle)
+
+
+def _node_k(u, n, k) -> Config:
+    """A j-point preimage or a v-empty vertex preimage, with probability ½ each."""
+    v, c = _vertex_k(u[1:], n, k), _tie_k(u[1:], n, k)
+    pick = u[0] < 0.5
+    return Config(jnp.where(pick, v.circle, c.circle), jnp.where(pick, v.angle, c.angle))
+
+
+def _pair_k(u, kind: str, n: int, k: int) -> tuple[Config, Config]:
+    """A pair of ``kind`` for k ≠ 2 robots: u[0] picks the special endpoint, then one block of
+    3k + 7 numbers per endpoint."""
+    width = 3 * k + 7
+    a, b = u[1:1 + width], u[1 + width:1 + 2 * width]
+    if kind in ("random", "U"):
+        return _valid_k(_generic_k(a, n, k), n), _valid_k(_generic_k(b, n, k), n)
+    if kind == "W":
+        return _valid_k(_node_k(a, n, k), n), _valid_k(_node_k(b, n, k), n)
+    special = {"vertex": _vertex_k, "cross": _tie_k, "steep": _steep_k, "V": _node_k}[kind]
+    sp, ge = _valid_k(special(a, n, k), n), _valid_k(_generic_k(b, n, k), n)
+    first = u[0] < 0.5
+
+    def pick(x, y):
+        return Config(jnp.where(first, x.circle, y.circle), jnp.where(first, x.angle, y.angle))
+
+    return pick(sp, ge), pick(ge, sp)
+
+
+@functools.partial(jax.jit, static_argnames=("kind", "n_circles", "n_robots"))
+def _pairs(key, index: Int[Array, " N"], kind: str, n_circles: int, n_robots: int = 2
+           ) -> tuple[Config, Config]:
     dtype = jnp.result_type(float)
+    size = _UNIFORMS if n_robots == 2 else 2 * (3 * n_robots + 7) + 1
 
     def one(i):
-        u = jax.random.uniform(jax.random.fold_in(key, i), (_UNIFORMS,), dtype)
-        return _pair(u, kind, n_circles)
+        u = jax.random.uniform(jax.random.fold_in(key, i), (size,), dtype)
+        if n_robots == 2:
+            return _pair(u, kind, n_circles)
+        return _pair_k(u, kind, n_circles, n_robots)
 
     return jax.vmap(one)(index)
 
 
-def _draw(kind: str, num: int, key, n_circles: int, index_offset: int) -> tuple[Config, Config]:
+def _draw(kind: str, num: int, key, n_circles: int, index_offset: int, n_robots: int
+          ) -> tuple[Config, Config]:
     if n_circles < 2:
         raise ValueError(f"the analyzer's samplers need n_circles >= 2, got {n_circles}")
+    if isinstance(n_robots, bool) or not isinstance(n_robots, int | np.integer) \
+            or n_robots < 1:
+        raise ValueError(f"n_robots must be an integer >= 1, got {n_robots!r}")
     if num < 0:
         raise ValueError(f"the number of pairs must be >= 0, got {num}")
     key = jax.random.PRNGKey(key) if isinstance(key, int | np.integer) else key
     index = jnp.arange(index_offset, index_offset + num, dtype=jnp.uint32)
-    return _pairs(key, index, kind=kind, n_circles=int(n_circles))
+    if n_robots == 2:
+        return _pairs(key, index, kind=kind, n_circles=int(n_circles))
+    return _pairs(key, index, kind=kind, n_circles=int(n_circles), n_robots=int(n_robots))
 
 
-def random_pairs(num: int, key, n_circles: int = 3, index_offset: int = 0
+def random_pairs(num: int, key, n_circles: int = 3, index_offset: int = 0, n_robots: int = 2
                  ) -> tuple[Config, Config]:
     """``num`` pairs uniform over X × X: uniform circles and angles θ ∈ [0, 1) for all robots.
 
     Sample k is drawn from ``fold_in(key, index_offset + k)`` (``key`` a PRNG key or an int
-    seed). A coincident draw (A = B) moves B half a turn, so every pair is valid.
+    seed). A coincident draw (A = B) moves B half a turn, so every pair is valid; for k ≠ 2
+    robots a colliding draw is replaced by a fixed valid configuration (probability ~k²·2⁻²³).
+    ``n_robots`` is k; the pairs are Configs ``(num, k)``.
     """
-    return _draw("random", num, key, n_circles, index_offset)
+    return _draw("random", num, key, n_circles, index_offset, n_robots)
 
 
-def targeted_pairs(kind: str, num: int, key, n_circles: int = 3, index_offset: int = 0
-                   ) -> tuple[Config, Config]:
+def targeted_pairs(kind: str, num: int, key, n_circles: int = 3, index_offset: int = 0,
+                   n_robots: int = 2) -> tuple[Config, Config]:
     """``num`` pairs of one :data:`TARGETS` kind, drawn like :func:`random_pairs`.
 
     - ``"vertex"``: one endpoint (P_i or P_f, uniform) has exactly one robot at v (the preimage
       of a j-point), the other endpoint is uniform: the predicted discontinuities;
     - ``"cross"``: one endpoint is a cross-center preimage (different circles, α = β > 0, exact
-      in floating point): node points predicted removable;
-    - ``"steep"``: one endpoint has both robots near v (:data:`STEEP_RANGE`): continuous but steep;
+      in floating point): node points predicted removable; for k ≠ 2 robots the preimage of a
+      v-empty vertex of G (the two least normalized distances tie exactly; for k = 1 the pole);
+    - ``"steep"``: one endpoint has two robots near v (:data:`STEEP_RANGE`, different circles;
+      k = 1: the robot): continuous but steep;
     - ``"U"``, ``"V"``, ``"W"``: no endpoint, one endpoint (uniform), both endpoints node points
-      (each a j-point or a cross-center preimage with probability ½), i.e. pairs in U', V', W'.
+      (each a j-point or a cross-center preimage with probability ½), i.e. pairs in U', V', W'
+      (for k ≠ 2 a uniform endpoint is a node point with positive probability, e.g. three
+      robots on one circle all ≥ ¼ from v: the run's domains are measured, not assumed).
     """
     if kind not in TARGETS:
         raise ValueError(f"kind must be one of {TARGETS}, got {kind!r}")
-    return _draw(kind, num, key, n_circles, index_offset)
+    return _draw(kind, num, key, n_circles, index_offset, n_robots)

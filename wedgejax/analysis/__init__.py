@@ -1,7 +1,7 @@
 """The continuity analyzer: measure where the planner's path map jumps.
 
 The planner is a map s : X × X → P(X), (P_i, P_f) ↦ path, given to the analyzer as a function
-``paths_fn(start, goal) → Config (N, K, 2)`` sampling each path at t_k = k/(K − 1). For a pair
+``paths_fn(start, goal) → Config (N, K, k)`` sampling each path at t_k = k/(K − 1). For a pair
 and a size δ the **jump** is
 
     J(δ) = max_d max_k d_X( s(P_i, P_f)(t_k), s(P_i', P_f')(t_k) ),
@@ -32,7 +32,17 @@ leave the domain anyway are discarded.
 within δ_2 of v — the detector's resolution, since an axis move carries a robot that close
 across v; on the slice grids this is exactly θ = 0.
 
-Modules: ``_options`` (:class:`AnalysisOptions`), ``_directions``, ``_moves`` (the perturbation
+**k robots.** Every Config has k ≥ 1 robots on its last axis (``AnalysisOptions.n_robots``,
+``run_analysis(..., n_robots=k)``, ``wedgejax analyze --robots k``). k = 2 is the paper's
+planner with its node points and domains, bit for bit as before; any other k uses
+:func:`~wedgejax.krobots.plan_paths_k` and the graph G of :mod:`wedgejax.krobots` (``_model``):
+the node points are the preimages of vertices of G (a robot at v, or v empty with the two least
+normalized distances tied or the least ≥ 1), and a restricted move at a tie keeps it exactly.
+The directions are the axis moves of every robot (2·k·axis_circles per perturbed endpoint) and
+the random ones; a move is blocked when any pair of robots could collide along it.
+
+Modules: ``_options`` (:class:`AnalysisOptions`), ``_model`` (validity, node points and
+domains of the planner for k robots), ``_directions``, ``_moves`` (the perturbation
 moves), ``_kernel`` (the jitted chunk stages), ``_runner`` (chunks over devices, the adaptive
 measurement), ``_result`` (:class:`AnalysisResult`, :func:`summarize`), ``_measure``
 (:func:`jump`, :func:`analyze_pairs`), ``_sampling``, ``_checkpoint`` (the output folder),
@@ -41,7 +51,7 @@ here draws: the maps are :mod:`wedgejax.render.maps`'s.
 """
 
 from ._directions import Directions, make_directions, twins
-from ._job import SCALING_PAIRS, AnalysisRun, run_analysis, scaling
+from ._job import SCALING_PAIRS, AnalysisRun, run_analysis, scaling, scaling_pairs
 from ._kernel import judge
 from ._measure import PathsFn, analyze_pairs, default_paths_fn, jump
 from ._options import (
@@ -62,7 +72,9 @@ from ._sampling import (
     NODE_GOAL,
     STEEP_RANGE,
     TARGETS,
+    SliceAxes,
     random_pairs,
+    slice_configs,
     slice_grid,
     targeted_pairs,
 )
@@ -70,7 +82,8 @@ from ._sampling import (
 __all__ = [
     "AnalysisOptions", "AnalysisResult", "AnalysisRun", "Directions", "PathsFn", "Tally",
     "analyze_pairs", "default_paths_fn", "judge", "jump", "make_directions", "run_analysis",
-    "scaling", "summarize", "twins", "random_pairs", "slice_grid", "targeted_pairs",
+    "scaling", "scaling_pairs", "summarize", "twins", "random_pairs", "slice_grid",
+    "slice_configs", "SliceAxes", "targeted_pairs",
     "AXIS_CIRCLES", "CHUNK_SIZE", "DELTAS", "KAPPA", "NUM_SAMPLES", "GENERIC", "JPOINT",
     "CROSS_CENTER", "SCALING_PAIRS", "TARGETS", "GENERIC_GOAL", "NODE_GOAL", "STEEP_RANGE",
     "CROSS_RANGE",

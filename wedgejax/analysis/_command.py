@@ -30,20 +30,36 @@ def _integer(low: int, high: int | None = None):
     return parse
 
 
+class _Default(int):
+    """An option's default for two robots, told apart from the same value typed in: for other
+    numbers of robots it is replaced by :data:`K_ROBOT_DEFAULTS`."""
+
+
+K_ROBOT_DEFAULTS = {"resolution": 64, "pairs": 20_000, "targeted": 2048}
+"""The sizes of ``wedgejax analyze --robots k`` for k ≠ 2 where none is given: the default run
+for k = 3 finishes in a few minutes on two cores (docs/analyzer.md)."""
+
+
 def configure(sub: argparse._SubParsersAction) -> argparse.ArgumentParser:
     """Add the ``analyze`` subcommand to the subparsers ``sub``; returns its parser."""
     a = sub.add_parser("analyze", help=_HELP, description=_HELP + ". A rerun of the same "
                        "command resumes an interrupted run, or reprints a finished one.",
                        formatter_class=argparse.ArgumentDefaultsHelpFormatter)
     a.add_argument("--out", required=True, help="output folder (new, empty, or this run's)")
-    a.add_argument("--resolution", type=_integer(1), default=256,
-                   help="slice grid points per square side")
-    a.add_argument("--pairs", type=_integer(0), default=10**6, help="random pairs over X × X")
-    a.add_argument("--targeted", type=_integer(0), default=8192,
-                   help="pairs of each targeted group (vertex, cross, steep, U, V, W)")
+    k_sizes = {name: f"; {value:,} for k ≠ 2 robots" for name, value in K_ROBOT_DEFAULTS.items()}
+    a.add_argument("--resolution", type=_integer(1), default=_Default(256),
+                   help="slice grid points per square side" + k_sizes["resolution"])
+    a.add_argument("--pairs", type=_integer(0), default=_Default(10**6),
+                   help="random pairs over X × X" + k_sizes["pairs"])
+    a.add_argument("--targeted", type=_integer(0), default=_Default(8192),
+                   help="pairs of each targeted group (vertex, cross, steep, U, V, W)"
+                        + k_sizes["targeted"])
     a.add_argument("--seed", type=_integer(-2**63, 2**63 - 1), default=0,
                    help="seed of every random draw (pairs and directions)")
     a.add_argument("--circles", type=_integer(2), default=3, help="number of circles n")
+    a.add_argument("--robots", type=_integer(1, 26), default=2,
+                   help="number of robots k (2: the paper's planner; otherwise krobots."
+                        "plan_paths_k; k = 1 draws no slice maps)")
     a.add_argument("--chunk-size", type=_integer(1), default=CHUNK_SIZE, help="pairs per chunk")
     a.add_argument("--full", action="store_true",
                    help="measure every pair at every δ (default: the larger δ only where the "
@@ -107,16 +123,20 @@ def run(args: argparse.Namespace) -> int:
         from ._job import run_analysis
         from ._options import AnalysisOptions
 
-        run_ = run_analysis(args.out, args.resolution, args.pairs, args.seed, args.circles,
-                            targeted=args.targeted, restart=args.restart,
+        sizes = {name: K_ROBOT_DEFAULTS[name] if args.robots != 2
+                 and isinstance(getattr(args, name), _Default) else int(getattr(args, name))
+                 for name in K_ROBOT_DEFAULTS}
+        run_ = run_analysis(args.out, sizes["resolution"], sizes["pairs"], args.seed,
+                            args.circles, n_robots=args.robots, targeted=sizes["targeted"],
+                            restart=args.restart,
                             options=AnalysisOptions(chunk_size=args.chunk_size,
                                                     adaptive=not args.full),
                             progress=True)
         if run_.summary is None:
             return 0
         summary = run_.summary
-        if not args.no_maps and not all(os.path.isfile(os.path.join(args.out, m))
-                                        for m in summary.get("maps", ["-"])):
+        drawn = all(os.path.isfile(os.path.join(args.out, m)) for m in summary.get("maps", ["-"]))
+        if run_.slices and not args.no_maps and not drawn:
             from ._checkpoint import RunFolder
 
             t0 = time.perf_counter()

@@ -34,8 +34,8 @@ from ._options import AnalysisOptions
 from ._result import AnalysisResult, Tally
 from ._runner import run_chunks
 
-__all__ = ["run_analysis", "scaling", "scaling_pairs", "AnalysisRun", "SCALING_PAIRS",
-           "SEGMENT_CHUNKS"]
+__all__ = ["run_analysis", "scaling", "scaling_pairs", "slice_axes", "AnalysisRun",
+           "SCALING_PAIRS", "SEGMENT_CHUNKS"]
 
 SCALING_PAIRS = {
     "vertex (A at v)": ("A=1:0,B=2:0.3", "A=2:0.6,B=1:0.2"),

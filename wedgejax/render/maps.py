@@ -37,7 +37,9 @@ if TYPE_CHECKING:
     from matplotlib.axes import Axes
     from matplotlib.figure import Figure
 
-    from ..analysis import AnalysisResult
+    from ..analysis import AnalysisResult, SliceAxes
+
+_LETTERS = "ABCDEFGHIJKLMNOPQRSTUVWXYZ"
 
 __all__ = ["slice_images", "jump_map", "detection_map", "domain_map", "scaling_plot",
            "jump_figure", "detection_figure", "domains_figure", "scaling_figure",
@@ -58,6 +60,10 @@ RULES = ("rule 1 (U'): neither start nor goal is a special point",
 
 _SPECIAL = ("A special (node) point: one robot exactly at the junction v, or the two robots on "
             "different circles at equal distance from v (a cross centre).")
+_SPECIAL_K = ("For k robots a special point is one whose retraction r(P) is a vertex of the "
+              "graph G: one robot exactly at v, or v empty with the two smallest normalized "
+              "distances (m + 1)·min(θ, 1 − θ) to v equal (m the robots on that circle) or "
+              "the smallest at least 1.")
 _PREDICTED_BAND: dict[str, Any] = dict(color=_SKY, alpha=0.6)
 _MISMATCH: dict[str, Any] = dict(color=_VERMILLION, s=90, linewidths=2.2, zorder=6)
 _COLLISION = "#FFFFFF"
@@ -137,12 +143,14 @@ def _display(image: np.ndarray, n: int, grow: int = 0, max_pixels: int = MAX_PIX
     return np.where(np.isneginf(x), np.nan, x), (lo, hi, lo, hi)
 
 
-def _frame(ax: Axes, n: int, title: str) -> None:
+def _frame(ax: Axes, n: int, title: str, axes: SliceAxes | None = None) -> None:
     """Axes of the flat picture: angles 0, ½, 1 below and left, circles above and right.
 
     A square's edges 0 and 1 are both the junction v; between two squares the tick reads "1|0"
-    (the end of one circle, the start of the next).
+    (the end of one circle, the start of the next). ``axes`` (k ≠ 2 robots): the robots on x
+    and y, and a second title line saying which robots vary and where the others are fixed.
     """
+    x, y = ("A", "B") if axes is None else (_LETTERS[r] for r in axes.robots)
     ticks = [k + f for k in range(n) for f in (0.0, 0.5)] + [n]
     names = ["0" if k == 0 else "1|0" for k in range(n)]
     names = [x for k in range(n) for x in (names[k], "½")] + ["1"]
@@ -153,17 +161,20 @@ def _frame(ax: Axes, n: int, title: str) -> None:
     ax.set_aspect("equal")
     centres = [k + 0.5 for k in range(n)]
     top = ax.secondary_xaxis("top")
-    top.set_xticks(centres, [f"A on circle {k + 1}" for k in range(n)], fontsize=_TICK_PT)
+    top.set_xticks(centres, [f"{x} on circle {k + 1}" for k in range(n)], fontsize=_TICK_PT)
     right = ax.secondary_yaxis("right")
-    right.set_yticks(centres, [f"B on circle {k + 1}" for k in range(n)], fontsize=_TICK_PT,
+    right.set_yticks(centres, [f"{y} on circle {k + 1}" for k in range(n)], fontsize=_TICK_PT,
                      rotation=90, va="center")
     for axis in (top, right):
         axis.tick_params(length=0)
     for spine in [*ax.spines.values(), *top.spines.values(), *right.spines.values()]:
         spine.set_color(_GREY)
         spine.set_linewidth(0.6)
-    ax.set_xlabel("robot A: turns from the junction v (0 and 1 are both v)", fontsize=_LABEL_PT)
-    ax.set_ylabel("robot B: turns from v (0 and 1 are both v)", fontsize=_LABEL_PT)
+    ax.set_xlabel(f"robot {x}: turns from the junction v (0 and 1 are both v)",
+                  fontsize=_LABEL_PT)
+    ax.set_ylabel(f"robot {y}: turns from v (0 and 1 are both v)", fontsize=_LABEL_PT)
+    if axes is not None:
+        title = f"{title}\n{axes.label}"
     ax.set_title(title, fontsize=_PANEL_PT, weight="bold")
 
 
@@ -194,7 +205,7 @@ def _count(k: int) -> str:
 # -- the panels ----------------------------------------------------------------------------------
 
 def jump_map(ax: Axes, images: Mapping[str, np.ndarray], n_circles: int, delta: float,
-             title: str | None = None):
+             title: str | None = None, axes: SliceAxes | None = None):
     """J(δ) over the slice, log colour scale, thin lines widened, collisions grey.
 
     The legend names the bright (jump) and dark (continuous) ends with the measured values.
@@ -205,6 +216,7 @@ def jump_map(ax: Axes, images: Mapping[str, np.ndarray], n_circles: int, delta: 
         n_circles: n.
         delta: the δ of ``images["jump"]``.
         title: the panel's title (a default says what is shown).
+        axes: for k ≠ 2 robots, the robots the slice varies and those it fixes (labels).
 
     Returns:
         The image artist, for a colorbar.
@@ -238,7 +250,8 @@ def jump_map(ax: Axes, images: Mapping[str, np.ndarray], n_circles: int, delta: 
                          label="grey diagonal: collision, both robots at the same point "
                                "(not allowed, skipped)"))
     _legend(ax, handles)
-    _frame(ax, n_circles, title or f"How far the path moves when the start moves by δ = {delta:g}")
+    _frame(ax, n_circles, title or f"How far the path moves when the start moves by δ = {delta:g}",
+           axes)
     return im
 
 
@@ -308,7 +321,7 @@ def _zoom(ax: Axes, images: Mapping[str, np.ndarray], n: int) -> bool:
 
 
 def detection_map(ax: Axes, images: Mapping[str, np.ndarray], n_circles: int,
-                  title: str | None = None) -> dict[str, int]:
+                  title: str | None = None, axes: SliceAxes | None = None) -> dict[str, int]:
     """Predicted set as a wide translucent band, detected samples as black marks over it.
 
     Disagreements are loud vermillion marks: crosses where detected but not predicted, rings
@@ -320,6 +333,7 @@ def detection_map(ax: Axes, images: Mapping[str, np.ndarray], n_circles: int,
         images: the slice's images (:func:`slice_images`), each ``(nR, nR)``.
         n_circles: n.
         title: the panel's title.
+        axes: for k ≠ 2 robots, the robots the slice varies and those it fixes (labels).
 
     Returns:
         Sample counts: ``detected``, ``predicted``, ``detected_not_predicted``,
@@ -354,12 +368,14 @@ def detection_map(ax: Axes, images: Mapping[str, np.ndarray], n_circles: int,
         handles.append(Line2D([], [], color=_GREY, marker="o", ms=3, ls="",
                               label="magnified: a sampled start without a jump"))
     _legend(ax, handles)
-    _frame(ax, n_circles, title or "Where the path jumps: detected (black) vs predicted (blue)")
+    _frame(ax, n_circles, title or "Where the path jumps: detected (black) vs predicted (blue)",
+           axes)
     return counts
 
 
 def domain_map(ax: Axes, images: Mapping[str, np.ndarray], n_circles: int,
-               title: str | None = None, elsewhere: str = "") -> None:
+               title: str | None = None, elsewhere: str = "", axes: SliceAxes | None = None
+               ) -> None:
     """The planner's rules U', V', W' over the slice (:func:`~wedgejax.domain`), collisions white.
 
     Rule boundaries (one sample wide) are widened by the max-pooling and one dilation, higher
@@ -372,6 +388,7 @@ def domain_map(ax: Axes, images: Mapping[str, np.ndarray], n_circles: int,
         n_circles: n.
         title: the panel's title.
         elsewhere: text appended to the entry of a rule absent from the slice.
+        axes: for k ≠ 2 robots, the robots the slice varies and those it fixes (labels).
     """
     from matplotlib.colors import ListedColormap
     from matplotlib.patches import Patch
@@ -390,7 +407,7 @@ def domain_map(ax: Axes, images: Mapping[str, np.ndarray], n_circles: int,
     handles.append(Patch(fc=_COLLISION, ec=_GREY, lw=0.5,
                          label="white: collision, both robots at the same point (not allowed)"))
     _legend(ax, handles)
-    _frame(ax, n_circles, title or "Which rule of the planner applies")
+    _frame(ax, n_circles, title or "Which rule of the planner applies", axes)
 
 
 _SCALING_WORDS = {
@@ -398,6 +415,7 @@ _SCALING_WORDS = {
     "cross center (α = β)": "cross centre: A, B equally far from v on different circles",
     "generic": "an ordinary start",
     "near (v, v)": "both robots very close to v",
+    "v-empty vertex (d̃₁ = d̃₂)": "two robots' normalized distances to v tie (a v-empty vertex)",
 }
 
 
@@ -469,8 +487,9 @@ def headline(summary: Mapping[str, Any]) -> tuple[str, str]:
     tp, det, pred = summary["true_positives"], summary["discontinuous"], summary["predicted"]
     line = (f"{tp:,} of {det:,} detected discontinuities lie on the predicted set; "
             f"precision {_num(summary['precision'])}, recall {_num(summary['recall'])}")
-    n = summary.get("n_circles")
-    who = f"two robots on {n} circles" if n else "two robots on circles"
+    n, k = summary.get("n_circles"), summary.get("n_robots", 2)
+    robots = "two robots" if k == 2 else f"{k} robots" if k != 1 else "one robot"
+    who = f"{robots} on {n} circles" if n else f"{robots} on circles"
     pairs = f"Over {summary['samples']:,} start/goal pairs of {who} joined at one point v"
     fp, fn = det - tp, pred - tp
     if fp == fn == 0 and det:
@@ -642,21 +661,25 @@ def _detection_caption(counts: Mapping[str, int], goal: str,
             + _agreement(counts) + " " + _BLACK_BOX)
 
 
-def _rules_caption(images: Mapping[str, np.ndarray], goal: str, general: bool = True) -> str:
+def _rules_caption(images: Mapping[str, np.ndarray], goal: str, general: bool = True,
+                   axes: SliceAxes | None = None) -> str:
     """What the rule map of a slice shows; ``general`` starts with what the rules are."""
     dom = images["domain"]
     special = bool(np.any(dom[np.isfinite(dom)] == 2))
     rules = ("The planner follows one of three rules, chosen by whether start and goal are "
-             f"special (U', V', W' are the paper's names for their domains). {_SPECIAL} "
-             ) if general else ""
+             f"special (U', V', W' are the paper's names for their domains). "
+             f"{_SPECIAL if axes is None else _SPECIAL_K} ") if general else ""
     where = ("" if special else " Rule 3 needs a special goal: it appears in the second panel "
              "of analyzer_domains.png.")
     return (f"{rules}The goal ({goal_words(goal)}) is {'a' if special else 'not a'} special "
             f"point, so the start decides between rules {'2 and 3' if special else '1 and 2'}."
             f"{where if general else ''} The rule "
-            "changes on the square edges (a robot at v: a real jump) and on the diagonals of "
-            "the squares with A, B on different circles (cross centres: the rule changes, the "
-            "path does not jump).")
+            + ("changes on the square edges (a robot at v: a real jump) and on the diagonals of "
+               "the squares with A, B on different circles (cross centres: the rule changes, "
+               "the path does not jump)." if axes is None else
+               "changes on the square edges (a robot at v: a real jump) and where two robots' "
+               "normalized distances to v tie (a v-empty vertex: the rule changes, the path "
+               "does not jump)."))
 
 
 # -- figures -------------------------------------------------------------------------------------
@@ -798,8 +821,13 @@ def _counts(images: Mapping[str, np.ndarray]) -> dict[str, int]:
             "predicted_not_detected": int((pred & ~det).sum())}
 
 
+def _slice_words(axes: SliceAxes | None) -> str:
+    """The caption's first sentence for a slice of k ≠ 2 robots ("" for two)."""
+    return "" if axes is None else f"This slice: {axes.label}. "
+
+
 def jump_figure(images: Mapping[str, np.ndarray], summary: Mapping[str, Any], n_circles: int,
-                goal: str) -> Figure:
+                goal: str, axes: SliceAxes | None = None) -> Figure:
     """``analyzer_jump.png``: the jump map of one slice, headline from its measured values.
 
     Args:
@@ -807,6 +835,8 @@ def jump_figure(images: Mapping[str, np.ndarray], summary: Mapping[str, Any], n_
         summary: the run's summary (``deltas`` and the :func:`caption` numbers).
         n_circles: n.
         goal: the slice's P_f as text.
+        axes: for k ≠ 2 robots, the robots the slice varies and those it fixes (labels and
+            a sentence in the caption).
 
     Returns:
         A matplotlib Figure on an Agg canvas; its label is the headline.
@@ -821,14 +851,16 @@ def jump_figure(images: Mapping[str, np.ndarray], summary: Mapping[str, Any], n_
               f"δ\u00a0=\u00a0{d2:g} (goal: {goal_words(goal)}): a jump does not shrink with "
               "δ.") if off.size
              else f"Goal {goal}, start nudged by δ = {d2:g}.")
-    fig, [ax] = _layout(7.2, title, [_JUMP_CAPTION.format(delta=d2)], legend_lines=3)
-    im = jump_map(ax, images, n_circles, d2)
+    fig, [ax] = _layout(7.2, title, [_slice_words(axes) + _JUMP_CAPTION.format(delta=d2)],
+                        legend_lines=3)
+    im = jump_map(ax, images, n_circles, d2, axes=axes)
     _colorbar(ax, im)
     return _fit(fig)
 
 
 def detection_figure(images: Mapping[str, np.ndarray], n_circles: int, goal: str,
-                     summary: Mapping[str, Any] | None = None) -> Figure:
+                     summary: Mapping[str, Any] | None = None, axes: SliceAxes | None = None
+                     ) -> Figure:
     """``analyzer_detected.png``: detected vs predicted in one slice, headline from its counts.
 
     Args:
@@ -837,19 +869,23 @@ def detection_figure(images: Mapping[str, np.ndarray], n_circles: int, goal: str
         goal: the slice's P_f as text.
         summary: the run's summary; with it the caption states the detector's rule
             (:func:`detector_rule`).
+        axes: for k ≠ 2 robots, the robots the slice varies and those it fixes (labels and
+            a sentence in the caption).
 
     Returns:
         A matplotlib Figure on an Agg canvas; its label is the headline.
     """
     counts = _counts(images)
     fig, [ax] = _layout(6.4, _slice_headline(counts, goal),
-                        [_detection_caption(counts, goal, summary)], legend_lines=6)
-    detection_map(ax, images, n_circles)
+                        [_slice_words(axes) + _detection_caption(counts, goal, summary)],
+                        legend_lines=6)
+    detection_map(ax, images, n_circles, axes=axes)
     return _fit(fig)
 
 
 def domains_figure(images: Mapping[str, Mapping[str, np.ndarray]], goals: Mapping[str, str],
-                   summary: Mapping[str, Any], n_circles: int) -> Figure:
+                   summary: Mapping[str, Any], n_circles: int, axes: SliceAxes | None = None
+                   ) -> Figure:
     """``analyzer_domains.png``: the planner's rules in each slice, headline from the summary.
 
     Args:
@@ -857,6 +893,8 @@ def domains_figure(images: Mapping[str, Mapping[str, np.ndarray]], goals: Mappin
         goals: slice name → its P_f as text.
         summary: the run's summary (``U``, ``V``, ``W``).
         n_circles: n.
+        axes: for k ≠ 2 robots, the robots the slice varies and those it fixes (labels and
+            a sentence in the caption).
 
     Returns:
         A matplotlib Figure on an Agg canvas; its label is the headline.
@@ -866,10 +904,11 @@ def domains_figure(images: Mapping[str, Mapping[str, np.ndarray]], goals: Mappin
              "A rule is chosen by whether start and goal are special: one robot exactly at v, "
              "or the robots on different circles equally far from v (a cross centre). U', V', "
              "W' are the paper's names for the rules' domains.")
-    fig, axes = _layout(6.4, title, [_rules_caption(img, goals[name], general=False)
-                                     for name, img in images.items()], legend_lines=3)
-    for ax, (name, img) in zip(axes, images.items(), strict=True):
-        domain_map(ax, img, n_circles, f"Which rule applies, goal {goals[name]}")
+    fig, panels = _layout(6.4, title, [_slice_words(axes) + _rules_caption(
+        img, goals[name], general=False, axes=axes) for name, img in images.items()],
+        legend_lines=3)
+    for ax, (name, img) in zip(panels, images.items(), strict=True):
+        domain_map(ax, img, n_circles, f"Which rule applies, goal {goals[name]}", axes=axes)
     return _fit(fig)
 
 
@@ -898,7 +937,7 @@ def scaling_figure(summary: Mapping[str, Any]) -> Figure:
 
 
 def proof_figure(images: Mapping[str, np.ndarray], summary: Mapping[str, Any], n_circles: int,
-                 goal: str) -> Figure:
+                 goal: str, axes: SliceAxes | None = None) -> Figure:
     """``analyzer_proof.png``: jump, detection and rules of one slice under the run's verdict.
 
     Args:
@@ -906,22 +945,25 @@ def proof_figure(images: Mapping[str, np.ndarray], summary: Mapping[str, Any], n
         summary: the run's summary (``deltas`` and the :func:`caption` numbers).
         n_circles: n.
         goal: the slice's P_f as text.
+        axes: for k ≠ 2 robots, the robots the slice varies and those it fixes (labels and
+            a sentence in the caption).
 
     Returns:
         A matplotlib Figure on an Agg canvas; its label is the headline.
     """
     d2 = summary["deltas"][-1]
-    captions = [_JUMP_CAPTION.format(delta=d2),
+    captions = [_slice_words(axes) + _JUMP_CAPTION.format(delta=d2),
                 _detection_caption(_counts(images), goal, summary),
-                _rules_caption(images, goal) + " " + _rule_facts(summary)]
+                _rules_caption(images, goal, axes=axes) + " " + _rule_facts(summary)]
     fig, (a0, a1, a2) = _layout((5.8, 5.1, 5.1), headline(summary), captions, side=3.9,
                                 legend_lines=8)
-    im = jump_map(a0, images, n_circles, d2, "1. How far the path moves if the start is nudged")
+    im = jump_map(a0, images, n_circles, d2, "1. How far the path moves if the start is nudged",
+                  axes)
     _colorbar(a0, im)
     detection_map(a1, images, n_circles, "2. Jumps in this slice: measured (black), "
-                  "predicted (blue)")
+                  "predicted (blue)", axes)
     domain_map(a2, images, n_circles, "3. Which rule of the planner applies",
-               elsewhere="; shown in analyzer_domains.png")
+               elsewhere="; shown in analyzer_domains.png", axes=axes)
     return _fit(fig)
 
 
@@ -964,13 +1006,16 @@ _ABOUT = {
 }
 
 
-def save_maps(out: str | os.PathLike, slices: Mapping[str, tuple[AnalysisResult, int, str]],
+def save_maps(out: str | os.PathLike, slices: Mapping[str, tuple[Any, ...]],
               summary: Mapping[str, Any], n_circles: int = 3, dpi: int = 100) -> list[str]:
     """Write the analyzer's maps and ``index.html`` into ``out``; returns the paths written.
 
     Args:
         out: the output folder (created if missing).
-        slices: name → ``(result, resolution, P_f text)``; ``"slice"`` (a generic P_f) is
+        slices: name → ``(result, resolution, P_f text)``, for k ≠ 2 robots
+            ``(result, resolution, P_f text, axes)`` with the
+            :class:`~wedgejax.analysis.SliceAxes` of the slice (every map then says which
+            robots vary and where the others are fixed); ``"slice"`` (a generic P_f) is
             required, ``"node_slice"`` (a node-point P_f) joins the domain map when present.
         summary: the run's summary (:func:`~wedgejax.analysis.summarize` numbers, with
             ``"scaling"`` for the scaling map).
@@ -982,17 +1027,19 @@ def save_maps(out: str | os.PathLike, slices: Mapping[str, tuple[AnalysisResult,
     """
     out = os.fspath(out)
     os.makedirs(out, exist_ok=True)
-    images = {name: slice_images(r, res, n_circles) for name, (r, res, _) in slices.items()}
-    goals = {name: text for name, (_, _, text) in slices.items()}
+    images = {name: slice_images(v[0], v[1], n_circles) for name, v in slices.items()}
+    goals = {name: v[2] for name, v in slices.items()}
+    axes = slices["slice"][3] if len(slices["slice"]) > 3 else None
     figures = {
         "analyzer_jump.png": lambda: jump_figure(images["slice"], summary, n_circles,
-                                                 goals["slice"]),
+                                                 goals["slice"], axes),
         "analyzer_detected.png": lambda: detection_figure(images["slice"], n_circles,
-                                                          goals["slice"], summary),
-        "analyzer_domains.png": lambda: domains_figure(images, goals, summary, n_circles),
+                                                          goals["slice"], summary, axes),
+        "analyzer_domains.png": lambda: domains_figure(images, goals, summary, n_circles,
+                                                       axes),
         "analyzer_scaling.png": lambda: scaling_figure(summary),
         "analyzer_proof.png": lambda: proof_figure(images["slice"], summary, n_circles,
-                                                   goals["slice"]),
+                                                   goals["slice"], axes),
     }
     if "scaling" not in summary:
         del figures["analyzer_scaling.png"]

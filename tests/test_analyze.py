@@ -437,3 +437,19 @@ def test_run_analysis_is_deterministic(small_run, tmp_path) -> None:
                 "random_directions_per_second", "maps")
     strip = {k: v for k, v in summary.items() if k not in volatile}
     assert {k: v for k, v in again.items() if k not in volatile} == strip
+
+
+def test_two_robot_summary_is_unchanged(small_run) -> None:
+    """The default (two-robot) run's summary equals, value for value, the one the analyzer
+    wrote before it handled k robots (tests/data, the same command at the same sizes)."""
+    _, summary = small_run
+    path = os.path.join(os.path.dirname(__file__), "data", "analyze_two_robots_summary.json")
+    with open(path, encoding="utf-8") as fh:
+        before = json.load(fh)
+    volatile = ("timings", "pairs_per_second", "random_pairs_per_second",
+                "random_directions_per_second", "maps")
+    now = {k: v for k, v in summary.items() if k not in volatile}
+    if jax.config.jax_enable_x64 or now["devices"] != before["devices"]:
+        pytest.skip("the stored summary was measured in float32 on one device")
+    assert "n_robots" not in now
+    assert now == before

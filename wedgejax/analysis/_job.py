@@ -87,7 +87,8 @@ BYTES_PER_SLICE_PAIR = 320
 
 class AnalysisRun(NamedTuple):
     """What :func:`run_analysis` returns: the ``summary`` (None on processes other than 0),
-    the slice results ``slices`` (name → (result, resolution, P_f text)) for the maps, and the
+    the slice results ``slices`` (name → (result, resolution, P_f text), and for k ≠ 2 robots
+    the slice's :class:`~wedgejax.analysis.SliceAxes` fourth) for the maps, and the
     ``state`` the folder was found in: ``"new"``, ``"resume"`` or ``"done"``."""
 
     summary: dict[str, Any] | None

@@ -45,7 +45,9 @@ def restrict(step, kinds, at_v, derived=None):
 
 def _follow(s, s_new, kind, tie, q: float):
     """Restricted moves at a tie d̃₁ = d̃₂ of k ≠ 2 robots: the follower keeps its side and
-    the tie, exactly (distances on the lattice of :func:`tie`)."""
+    the tie, exactly (distances on the lattice of :func:`tie`). Its distance to v changes
+    (m_l + 1)/(m_f + 1) ≤ (k + 1)/2 times as much as the leader's, so such a move has length at
+    most that factor times δ."""
     leader, follower, c_l, c_f = (jnp.asarray(x)[..., None] for x in tie)
     robots = jnp.arange(s.shape[-1])
     lead_new = jnp.take_along_axis(s_new, leader, -1)

@@ -539,7 +539,7 @@ def sample_groups(summary: Mapping[str, Any]) -> dict[str, int]:
 
 
 def goal_words(goal: str) -> str:
-    """A configuration written ``A=2:0.35,B=3:0.80`` in words.
+    """A configuration written ``A=2:0.35,B=3:0.80`` (or with more robots, C, D, …) in words.
 
     Args:
         goal: the text of :meth:`~wedgejax.Config.parse` (robot=circle:fraction of a turn).
@@ -548,7 +548,7 @@ def goal_words(goal: str) -> str:
         ``"A on circle 2 at 0.35 turn, B on circle 3 at 0.80 turn"``; ``goal`` itself when it
         is not of that form.
     """
-    matches = [re.fullmatch(r"\s*([AB])\s*=\s*(\d+)\s*:\s*([0-9.eE+-]+)\s*", p)
+    matches = [re.fullmatch(r"\s*([A-Z])\s*=\s*(\d+)\s*:\s*([0-9.eE+-]+)\s*", p)
                for p in goal.split(",")]
     parts = [m for m in matches if m is not None]
     if not parts or len(parts) != len(matches):

@@ -35,7 +35,7 @@ class _Default(int):
     numbers of robots it is replaced by :data:`K_ROBOT_DEFAULTS`."""
 
 
-K_ROBOT_DEFAULTS = {"resolution": 64, "pairs": 20_000, "targeted": 2048}
+K_ROBOT_DEFAULTS = {"resolution": 96, "pairs": 50_000, "targeted": 4096}
 """The sizes of ``wedgejax analyze --robots k`` for k ≠ 2 where none is given: the default run
 for k = 3 finishes in a few minutes on two cores (docs/analyzer.md)."""
 

@@ -30,7 +30,9 @@ leave the domain anyway are discarded.
 
 **Predicted set** (for precision and recall only): a perturbed endpoint with exactly one robot
 within δ_2 of v — the detector's resolution, since an axis move carries a robot that close
-across v; on the slice grids this is exactly θ = 0.
+across v; on the slice grids this is exactly θ = 0. For k ≠ 2 robots an endpoint with a robot
+exactly at v is predicted too when another robot is within δ_2 of v (a true discontinuity next
+to the steep region).
 
 **k robots.** Every Config has k ≥ 1 robots on its last axis (``AnalysisOptions.n_robots``,
 ``run_analysis(..., n_robots=k)``, ``wedgejax analyze --robots k``). k = 2 is the paper's

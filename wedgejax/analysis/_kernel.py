@@ -194,10 +194,14 @@ def compare(start: Config, goal: Config, paths: Config, rows: Rows, deltas,
     jumps = jnp.where(jnp.isneginf(jumps), jnp.nan, jumps)              # NaN propagates
     valid = (status_of(start, n) == Status.OK) & (status_of(goal, n) == Status.OK)
     # Predicted: a perturbed endpoint with exactly one robot within δ_2 of v (the detector's
-    # resolution: an axis move carries a robot that close across v).
+    # resolution: an axis move carries a robot that close across v); for k ≠ 2 robots also one
+    # with a robot exactly at v whatever the others do (another robot within δ_2 of v then).
     d2 = deltas.astype(start.angle.dtype)[-1]
-    near_v = jnp.stack([vertex_distance(start.angle), vertex_distance(goal.angle)], 1) <= d2
-    predicted = jnp.any((jnp.sum(near_v, -1) == 1) & jnp.asarray(opts.mask), -1)
+    dist = jnp.stack([vertex_distance(start.angle), vertex_distance(goal.angle)], 1)
+    one = jnp.sum(dist <= d2, -1) == 1
+    if opts.n_robots != 2:
+        one |= jnp.any(dist == 0, -1)
+    predicted = jnp.any(one & jnp.asarray(opts.mask), -1)
     return dict(jump=jumps, predicted=predicted & valid,
                 domain=domain_of(start, goal, n), kind=rows.kinds, valid=valid,
                 directions=jnp.sum(rows.ok, -1).astype(jnp.int32))

@@ -28,7 +28,8 @@ class AnalysisResult:
             left, NaN paths from the planner, or a size not measured).
         discontinuous: bool ``(N,)`` the verdict (:func:`~wedgejax.analysis.judge`).
         predicted: bool ``(N,)`` on the predicted set: a perturbed endpoint has exactly one robot
-            within δ_2 of v (the grid's θ = 0 lines exactly).
+            within δ_2 of v (the grid's θ = 0 lines exactly), or for k ≠ 2 robots a robot
+            exactly at v.
         domain: int ``(N,)`` 0 = U', 1 = V', 2 = W' (:func:`~wedgejax.domain`).
         kind: int ``(N, 2)`` kind of P_i and P_f: GENERIC, JPOINT, CROSS_CENTER (for k ≠ 2
             robots: a node point with v empty, the preimage of a v-empty vertex of G).

@@ -72,8 +72,8 @@ def scaling_pairs(n_robots: int = 2) -> dict[str, tuple[str, str]]:
     for name, (a, b) in SCALING_PAIRS.items():
         if name.startswith("cross"):
             name, a = _TIE, f"A=1:{tie_a:g},B=2:{tie_b:g}" if k > 1 else "A=1:0.5"
-        out[name] = tuple(",".join([t.split(",")[0]] if k == 1 else [t, *extra])
-                          for t in (a, b))
+        ends = [",".join([t.split(",")[0]] if k == 1 else [t, *extra]) for t in (a, b)]
+        out[name] = (ends[0], ends[1])
     return out
 
 SCALING_DELTAS = tuple(10.0 ** -k for k in range(1, 7))
@@ -92,7 +92,7 @@ class AnalysisRun(NamedTuple):
     ``state`` the folder was found in: ``"new"``, ``"resume"`` or ``"done"``."""
 
     summary: dict[str, Any] | None
-    slices: dict[str, tuple[AnalysisResult, int, str]]
+    slices: dict[str, tuple[Any, ...]]
     state: str
 
 

@@ -77,8 +77,8 @@ def _moves(start: Config, goal: Config, index, key, deltas, explicit, opts: Anal
                                       explicit)
     kinds = jnp.stack([endpoint_kind(start, n), endpoint_kind(goal, n)], -1)
     at_v = jnp.stack([start.angle == 0, goal.angle == 0], 1)
-    ties = [tie(cfg, n) if k != 2 else None for cfg in (start, goal)]
-    derived = None if k == 2 else jnp.stack(
+    ties = None if k == 2 else [tie(cfg, n) for cfg in (start, goal)]
+    derived = None if ties is None else jnp.stack(
         [(jnp.arange(k) == t[1][:, None]) for t in ties], 1) & (kinds[..., None] == CROSS_CENTER)
     step = restrict(dirs.step, kinds, at_v, derived) if opts.restricted else dirs.step
     step = step.astype(dtype) * jnp.asarray(opts.mask, dtype)[:, None]
@@ -86,7 +86,7 @@ def _moves(start: Config, goal: Config, index, key, deltas, explicit, opts: Anal
 
     def moved(cfg: Config, e: int):
         base = Config(cfg.circle[:, None, None, :], cfg.angle[:, None, None, :])
-        t = None if ties[e] is None else tuple(x[:, None, None] for x in ties[e])
+        t = None if ties is None else tuple(x[:, None, None] for x in ties[e])
         return move(base, step[:, None, :, e, :], dirs.circle[:, None, :, e, :],
                     deltas[None, :, None], kinds[:, None, None, e], opts.restricted, q, t)
 

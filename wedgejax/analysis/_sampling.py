@@ -313,7 +313,8 @@ def _tie_k(u, n, k) -> Config:
     lead_first = g.angle[lead] <= 0.5
     flip = (g.circle[lead] == g.circle[follow]) & (lead_first == (g.angle[follow] <= 0.5))
     first = jnp.where(flip, ~lead_first, g.angle[follow] <= 0.5)
-    angle = g.angle.at[lead].set(jnp.where(lead_first, j * c_f * q, 1.0 - j * c_f * q))
+    angle = jnp.asarray(g.angle).at[lead].set(jnp.where(lead_first, j * c_f * q,
+                                                        1.0 - j * c_f * q))
     angle = angle.at[follow].set(jnp.where(first, j * c_l * q, 1.0 - j * c_l * q))
     return Config(g.circle, angle)
 
@@ -327,9 +328,11 @@ def _steep_k(u, n, k) -> Config:
     lo, hi = np.log(STEEP_RANGE[0]), np.log(STEEP_RANGE[1])
     dist = jnp.exp(lo + (hi - lo) * u[3 * k + 2:3 * k + 4])
     near = _sides(dist, u[3 * k + 4:3 * k + 6])
-    circle = g.circle.at[b].set(_other_circle(g.circle[a], u[3 * k + 6], n)) if k > 1 \
-        else g.circle
-    angle = g.angle.at[b].set(near[1]).at[a].set(near[0]) if k > 1 else g.angle.at[a].set(near[0])
+    circle, angle = jnp.asarray(g.circle), jnp.asarray(g.angle)
+    if k > 1:
+        circle = circle.at[b].set(_other_circle(circle[a], u[3 * k + 6], n))
+        angle = angle.at[b].set(near[1])
+    angle = angle.at[a].set(near[0])
     return Config(circle, angle)
 
 

@@ -336,9 +336,8 @@ def run_analysis(out: str | os.PathLike, resolution: int = 256, pairs: int = 10*
     """The analyzer's main job (``wedgejax analyze``): sample, measure, judge, summarize.
 
     Groups: ``slice`` (P_i over the flat picture of X, P_f = :data:`GENERIC_GOAL`, P_i
-    perturbed), ``node_slice`` (half the resolution, P_f = :data:`NODE_GOAL`; for k ≠ 2 robots
-    both slices vary robots A and B, the others fixed, :func:`slice_configs`; none for
-    k = 1), ``random``
+    perturbed), ``node_slice`` (half the resolution, P_f = :data:`NODE_GOAL`; k ≠ 2 robots:
+    :func:`slice_configs`, none for k = 1), ``random``
     (uniform pairs), ``vertex``, ``cross``, ``steep`` and, restricted to the domain, ``U``,
     ``V``, ``W`` (:func:`targeted_pairs`). Results are checkpointed in ``out`` and a rerun
     resumes; under ``jax.distributed`` the processes share the segments. Process 0 writes
@@ -351,12 +350,9 @@ def run_analysis(out: str | os.PathLike, resolution: int = 256, pairs: int = 10*
         pairs: random pairs over X × X.
         seed: the seed of every random draw.
         n_circles: the number n of circles.
-        n_robots: the number k of robots (1 … 26); the planner is the paper's for k = 2 and
-            :func:`~wedgejax.krobots.plan_paths_k` otherwise. In the manifest (a run is not
-            resumed with another k) and, for k ≠ 2, in the summary.
+        n_robots: k, 1 … 26 (:func:`default_paths_fn`); a run never resumes with another k.
         targeted: pairs per targeted group.
-        options: the analysis options (default: :class:`AnalysisOptions` with
-            ``adaptive=True``); ``n_circles`` and ``n_robots`` override its own.
+        options: the options (default ``AnalysisOptions(adaptive=True)``), n and k replaced.
         paths_fn: the planner (default :func:`default_paths_fn`).
         node_slice: add the slice with a node-point P_f.
         restart: discard a run with other options found in ``out``.
@@ -372,10 +368,9 @@ def run_analysis(out: str | os.PathLike, resolution: int = 256, pairs: int = 10*
         OSError: the output folder cannot be written.
     """
     _check_sizes(resolution, pairs, targeted, seed, n_circles, n_robots)
-    options = (options or AnalysisOptions(adaptive=True)).replace(
-        n_circles=n_circles, n_robots=int(n_robots), **changes)
-    n, k = options.n_circles, options.n_robots
-    segment = options.chunk_size * int(segment_chunks)
+    options = (options or AnalysisOptions(adaptive=True)).replace(n_circles=n_circles,
+                                                                  n_robots=n_robots, **changes)
+    n, k, segment = options.n_circles, options.n_robots, options.chunk_size * int(segment_chunks)
     job = dict(resolution=int(resolution), pairs=int(pairs), seed=int(seed),
                targeted=int(targeted), node_slice=bool(node_slice), segment_pairs=segment)
     folder = RunFolder(out, _manifest(options, paths_fn, **job))

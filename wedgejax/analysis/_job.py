@@ -341,8 +341,7 @@ def run_analysis(out: str | os.PathLike, resolution: int = 256, pairs: int = 10*
     (uniform pairs), ``vertex``, ``cross``, ``steep`` and, restricted to the domain, ``U``,
     ``V``, ``W`` (:func:`targeted_pairs`). Results are checkpointed in ``out`` and a rerun
     resumes; under ``jax.distributed`` the processes share the segments. Process 0 writes
-    ``summary.json``: :func:`summarize` of all samples, per group, the options, timings and
-    the :func:`scaling` sweep.
+    ``summary.json``: :func:`summarize` of all samples, per group, options, timings, sweep.
 
     Args:
         out: the output folder (new, empty, or holding this run).

@@ -337,10 +337,9 @@ def run_analysis(out: str | os.PathLike, resolution: int = 256, pairs: int = 10*
 
     Groups: ``slice`` (P_i over the flat picture of X, P_f = :data:`GENERIC_GOAL`, P_i
     perturbed), ``node_slice`` (half the resolution, P_f = :data:`NODE_GOAL`; k ≠ 2 robots:
-    :func:`slice_configs`, none for k = 1), ``random``
-    (uniform pairs), ``vertex``, ``cross``, ``steep`` and, restricted to the domain, ``U``,
-    ``V``, ``W`` (:func:`targeted_pairs`). Results are checkpointed in ``out`` and a rerun
-    resumes; under ``jax.distributed`` the processes share the segments. Process 0 writes
+    :func:`slice_configs`, none for k = 1), ``random`` (uniform pairs), ``vertex``, ``cross``,
+    ``steep`` and, restricted to the domain, ``U``, ``V``, ``W`` (:func:`targeted_pairs`).
+    Checkpointed in ``out`` (a rerun resumes; processes share the segments); process 0 writes
     ``summary.json``: :func:`summarize` of all samples, per group, options, timings, sweep.
 
     Args:

@@ -9,8 +9,7 @@ from __future__ import annotations
 
 import jax.numpy as jnp
 
-from .._space import Config
-from ..krobots._config import pair_indices
+from .._space import Config, robot_pairs
 from ._model import endpoint_kind
 from ._options import CROSS_CENTER, JPOINT
 
@@ -61,7 +60,7 @@ def _follow(s, s_new, kind, tie, q: float):
 
 def _blocked(cfg: Config, s, s_new, new_circle, leaves):
     """Per robot pair (i < j): the motion may collide (:func:`move`); any pair blocks."""
-    i, j = pair_indices(s.shape[-1])
+    i, j = robot_pairs(s.shape[-1]).T
 
     def at(x, r):
         return x[..., r]

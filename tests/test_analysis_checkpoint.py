@@ -74,6 +74,7 @@ def test_resume_after_a_crash_equals_one_run(tmp_path, monkeypatch, reference) -
         assert stable(json.load(fh)) == stable(reference)
 
 
+@pytest.mark.slow
 def test_finished_run_is_a_no_op(tmp_path, monkeypatch, reference) -> None:
     first = run_analysis(tmp_path, **SMALL)
     assert first.state == "new"
@@ -83,6 +84,7 @@ def test_finished_run_is_a_no_op(tmp_path, monkeypatch, reference) -> None:
     assert set(again.slices) == {"slice"} and again.slices["slice"][0].size == 144
 
 
+@pytest.mark.slow
 def test_other_options_are_refused_unless_restart(tmp_path, reference) -> None:
     run_analysis(tmp_path, **SMALL)
     with pytest.raises(ValueError, match=r"other options \(.*seed: 0 there, 1 now"):

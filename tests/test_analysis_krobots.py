@@ -158,6 +158,7 @@ def _snapping_planner(start: Config, goal: Config) -> Config:
     return plan_paths_k(snap(start), snap(goal), num_samples=65, n_circles=3, check=False)
 
 
+@pytest.mark.slow
 def test_broken_planner_is_caught() -> None:
     goal, _, fixed = slice_configs(3, 3)
     s, g, valid = slice_grid(parse_k(goal), 8, 3, start=parse_k(f"A=1:0.1,B=1:0.2,{fixed}"))
@@ -172,7 +173,7 @@ def test_broken_planner_is_caught() -> None:
 
 # -- samplers, slices, scaling pairs ------------------------------------------------------------
 
-@pytest.mark.parametrize("k", [1, 3, 4])
+@pytest.mark.parametrize("k", [1, 3, pytest.param(4, marks=pytest.mark.slow)])
 def test_targeted_kinds_for_k_robots(k: int) -> None:
     for kind in ("vertex", "cross", "steep", "U", "V", "W"):
         s, g = targeted_pairs(kind, NUM, 2, n_robots=k)
@@ -208,7 +209,7 @@ def test_slice_grid_varies_two_robots_and_fixes_the_others() -> None:
         "angles of robots B and C; robots A, D fixed at A=1:0.5,D=2:0.4")
 
 
-@pytest.mark.parametrize("k", [1, 3, 4])
+@pytest.mark.parametrize("k", [1, 3, pytest.param(4, marks=pytest.mark.slow)])
 def test_scaling_pairs_have_their_kinds(k: int) -> None:
     pairs = scaling_pairs(k)
     start = Config.of(*(np.stack(x) for x in zip(*((np.asarray(c.circle), np.asarray(c.angle))

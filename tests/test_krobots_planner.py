@@ -13,7 +13,7 @@ from test_krobots_support import gamma_distance, k_configs, pairwise_clearance, 
 import wedgejax as wj
 from wedgejax.krobots import CYCLIC_ORDER, plan_k, plan_paths_k, route_tables, sample_k, status_k
 
-FAST = [(1, 3), (2, 1), (2, 4), (3, 2), (3, 3), (4, 4)]
+FAST = [(1, 3), (2, 1), (3, 3), (4, 4)]
 ALL = [(n, k) for n in range(1, 5) for k in range(1, 5)]
 
 
@@ -97,7 +97,8 @@ def test_continuous_at_generic_pairs(case, robot, delta):
     assert d.max() < 100 * abs(delta)
 
 
-@pytest.mark.parametrize("n, k", [(2, 2), (3, 3), (2, 4), (4, 2)])
+@pytest.mark.parametrize("n, k", [(3, 3), (2, 4), *(pytest.param(*c, marks=pytest.mark.slow)
+                                                  for c in [(2, 2), (4, 2)])])
 def test_jump_at_a_robot_at_v(n, k):
     eps = 1e-5
     others = [((i + 1) % n, 0.3 + 0.4 * i / k) for i in range(1, k)]
@@ -184,7 +185,7 @@ def test_jit_and_vmap_agree_with_the_batched_call():
     np.testing.assert_array_equal(domains, [0, 1])          # robot C at v in the second start
 
 
-@pytest.mark.parametrize("k", [1, 2, 3])
+@pytest.mark.parametrize("k", [3, *(pytest.param(k, marks=pytest.mark.slow) for k in (1, 2))])
 def test_one_circle_two_rules_and_no_jump_at_v(k):
     eps = 1e-5
     angles = [0.0] + [(i + 0.5) / (k + 0.5) for i in range(1, k)]

@@ -151,9 +151,9 @@ def test_one_circle_is_continuous_at_the_vertex_and_jumps_at_antipodes():
     assert sup_distance(wj.plan_paths(s, g, K, 1), wj.plan_paths(s2, near, K, 1)) < 1e-3
 
 
-@pytest.mark.parametrize("n", [1, pytest.param(2, marks=SLOW), pytest.param(3, marks=SLOW), 4,
-                               pytest.param(5, marks=SLOW)])
-@pytest.mark.parametrize("route", wj.ROUTES)
+@pytest.mark.parametrize(("n", "route"), [(1, "zigzag"), (4, "shortest"), *(
+    pytest.param(n, r, marks=SLOW) for n in (1, 2, 3, 4, 5) for r in wj.ROUTES
+    if (n, r) not in ((1, "zigzag"), (4, "shortest")))])
 @given(data=st.data())
 def test_guarantees_for_every_n_and_route(n, route, data):
     pairs = data.draw(st.lists(st.tuples(configs(n), configs(n)), min_size=BATCH,

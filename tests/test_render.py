@@ -72,7 +72,8 @@ def test_bad_requests_raise():
 
 
 def test_import_does_not_load_matplotlib():
-    code = ("import sys, wedgejax, wedgejax.render; "
+    code = ("import sys, wedgejax, wedgejax.krobots, wedgejax.render; "
+            "from wedgejax.render import EXTRA_FIGURES, animate_plan, animate_plan_k; "
             "assert 'matplotlib' not in sys.modules, 'matplotlib imported'; "
             "assert 'wedgejax.render.maps' not in sys.modules, 'maps imported'")
     subprocess.run([sys.executable, "-c", code], check=True, cwd=ROOT)

@@ -4,8 +4,6 @@ the robots where ``krobots.sample_k`` puts them, never overlapping)."""
 
 from __future__ import annotations
 
-import subprocess
-import sys
 from pathlib import Path
 
 import numpy as np
@@ -197,13 +195,6 @@ def test_animation_and_picture_files(tmp_path):
     with Image.open(png) as im:
         assert im.text["Title"] == EXTRA_FIGURES[0].caption
         assert note in im.text["Description"]
-
-
-def test_import_wedgejax_does_not_load_matplotlib():
-    code = ("import sys, wedgejax, wedgejax.krobots, wedgejax.render; "
-            "from wedgejax.render import EXTRA_FIGURES, animate_plan_k; "
-            "assert 'matplotlib' not in sys.modules, 'matplotlib imported'")
-    subprocess.run([sys.executable, "-c", code], check=True, cwd=ROOT)
 
 
 @pytest.mark.slow

@@ -28,11 +28,11 @@ up), so J(δ) is large there but still shrinks linearly with δ.
 A at the same distance to v (α = β kept exactly); no robot reaches or crosses v; directions that
 leave the domain anyway are discarded.
 
-**Predicted set** (for precision and recall only): a perturbed endpoint with exactly one robot
-within δ_2 of v — the detector's resolution, since an axis move carries a robot that close
-across v; on the slice grids this is exactly θ = 0. For k ≠ 2 robots an endpoint with a robot
-exactly at v is predicted too when another robot is within δ_2 of v (a true discontinuity next
-to the steep region).
+**Predicted set** (for precision and recall only): a perturbed endpoint with a robot that a move
+of length δ_2 brings to v (:func:`~wedgejax.analysis._moves.reaches_v`: within δ_2 of v, or
+rounded onto v by the move's arithmetic), i.e. within δ_2 of the true discontinuity set "a robot
+at v" — the detector's resolution, since an axis move carries a robot that close across v; on
+the slice grids this is exactly θ = 0.
 
 **k robots.** Every Config has k ≥ 1 robots on its last axis (``AnalysisOptions.n_robots``,
 ``run_analysis(..., n_robots=k)``, ``wedgejax analyze --robots k``). k = 2 is the paper's

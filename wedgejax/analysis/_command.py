@@ -98,7 +98,7 @@ def _report(out: str, summary: dict[str, Any], state: str) -> None:
     print(f"{summary['samples']:,} pairs analyzed, {summary['discontinuous']:,} discontinuous; "
           f"precision {precision if precision is None else f'{precision:.4f}'}, recall "
           f"{recall if recall is None else f'{recall:.4f}'} against the predicted set "
-          "(exactly one robot at v)")
+          "(a robot within δ₂ of v)")
     ratios = [(f"at cross-center node points {summary['removable_max_ratio']:.3g}"
                if summary["removable_max_ratio"] is not None else None)]
     ratios += [f"inside {d}' {summary[d]:.3g}" for d in "UVW" if summary.get(d) is not None]

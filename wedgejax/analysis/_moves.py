@@ -21,6 +21,20 @@ def _signed(angle):
     return jnp.where(angle <= 0.5, angle, angle - 1.0)
 
 
+def _wrap(s):
+    """The angle θ ∈ [0, 1) of a signed position s (a value that rounds to 1 is v)."""
+    angle = jnp.mod(s, 1.0)
+    return jnp.where(angle >= 1.0, 0.0, angle)
+
+
+def reaches_v(angle, delta):
+    """True where a move of length δ along its circle can bring a robot at ``angle`` to v, in
+    the arithmetic of :func:`move`: |s| ≤ δ, or s ± δ rounds to v (θ = 1 − 1.00017·10⁻⁴ in
+    float32 with δ = 10⁻⁴, say)."""
+    s = _signed(angle)
+    return (jnp.abs(s) <= delta) | (_wrap(s + delta) == 0) | (_wrap(s - delta) == 0)
+
+
 def restrict(step, kinds, at_v, derived=None):
     """Restricted directions: a robot at v of a j-point preimage stays there; renormalize.
 
@@ -108,7 +122,6 @@ def move(cfg: Config, step, circle, delta, kind, restricted: bool, q: float, tie
         s_new = _follow(s, s_new, kind, tie, q)
     moved = s_new != s
     leaves = moved & ((s == 0) | (s * s_new <= 0))
-    angle = jnp.mod(s_new, 1.0)
-    angle = jnp.where(angle >= 1.0, 0.0, angle).astype(cfg.angle.dtype)
+    angle = _wrap(s_new).astype(cfg.angle.dtype)
     new_circle = jnp.where(leaves, circle, cfg.circle)
     return Config(new_circle, angle), leaves, _blocked(cfg, s, s_new, new_circle, leaves)

@@ -608,7 +608,7 @@ def caption(summary: Mapping[str, Any]) -> str:
 
 def _details(summary: Mapping[str, Any]) -> str:
     d2 = summary["deltas"][-1]
-    return (f"Predicted: a start or goal with exactly one robot within "
+    return (f"Predicted: a start or goal with a robot within "
             f"δ = {d2:g} of v. {detector_rule(summary)} Cross centres (A and B on different "
             f"circles, equally far from v) "
             f"lie on a rule boundary but are no jump: there the path moves by at most "

@@ -17,7 +17,8 @@ Measures, and writes to ``bench.json`` (machine, versions, date, load), ``bench.
 - peak memory streaming 10⁷ pairs through the chunked API, next to 10⁶ (bounded: the same);
 - the analyzer's throughput (pairs/s) at its defaults, adaptive and full measurement, on one
   CPU device and sharded over two in one process; and the job (``run_analysis``) on one process
-  and on two local processes joined by ``jax.distributed``, each after a warm-up run;
+  and on two local processes joined by ``jax.distributed``, each after a warm-up run; all with
+  :func:`wedgejax.keep_buffers_in_heap` as ``wedgejax analyze`` runs, and one row without it;
 - k robots: ``plan_paths`` of k = 3 robots on n = 3 circles (10⁶ pairs × 129 samples; the
   kernel and the timing of :mod:`wedgejax.krobots.bench`);
 - the machine's memory-write bandwidth floor (``ndarray.fill`` on touched memory, 1 and 2
@@ -131,7 +132,10 @@ def _worker(task: str, arg: dict) -> dict:
                 "pairs_per_s": arg["pairs"] / seconds, "checksum": checksum,
                 "invalid_pairs": invalid}
     if task == "analyzer":
+        from wedgejax import keep_buffers_in_heap
         from wedgejax.analysis import analyze_pairs
+        if arg.get("heap", True):                          # as ``wedgejax analyze`` does
+            keep_buffers_in_heap()
         pairs = random_pairs(arg["pairs"], seed=3)
         start, goal = (Config(jnp.asarray(pairs[c]), jnp.asarray(pairs[a]))
                        for c, a in (("sc", "sa"), ("gc", "ga")))
@@ -144,7 +148,7 @@ def _worker(task: str, arg: dict) -> dict:
             result = analyze_pairs(start, goal, adaptive=arg["adaptive"])
             steady = min(steady, time.perf_counter() - t0)
         return {"devices": len(jax.devices()), "adaptive": arg["adaptive"],
-                "pairs": arg["pairs"], "first_s": first,
+                "heap": arg.get("heap", True), "pairs": arg["pairs"], "first_s": first,
                 "steady_s": steady, "pairs_per_s": arg["pairs"] / steady,
                 "discontinuous": int(np.sum(np.asarray(result.discontinuous)))}
     if task == "analyzer_job":
@@ -157,8 +161,10 @@ def _analyzer_job(arg: dict) -> dict:
     process, or on ``processes`` joined through ``coordinator``; after a warm-up run."""
     import jax
 
+    from wedgejax import keep_buffers_in_heap
     from wedgejax.analysis import _distributed, run_analysis
 
+    keep_buffers_in_heap()                                  # as ``wedgejax analyze`` does
     if arg["processes"] > 1:
         _distributed.initialize(arg["coordinator"], arg["processes"], arg["id"])
     small = dict(resolution=1, targeted=0, node_slice=False, progress=False)
@@ -460,10 +466,12 @@ def main(argv=None) -> dict:
               for n in stream_sizes]
 
     # 4. the analyzer on one and two CPU devices, and the job on one and two processes.
-    analyzer = [run_worker("analyzer", {"pairs": analyzer_pairs, "adaptive": adaptive}, env={
+    analyzer = [run_worker("analyzer", {"pairs": analyzer_pairs, "adaptive": adaptive,
+                                        "heap": heap}, env={
         "XLA_FLAGS": f"{os.environ.get('XLA_FLAGS', '')} "
                      f"--xla_force_host_platform_device_count={d}".strip()})
-        for d in (1, 2) for adaptive in (True, False)]
+        for d, adaptive, heap in ((1, True, True), (1, True, False), (1, False, True),
+                                  (2, True, True), (2, False, True))]
     analyzer_job = [analyzer_processes(analyzer_pairs * 2, p, tmp) for p in (1, 2)]
 
     # 5. k robots: plan_paths of k = 3 robots on n = 3 circles.
@@ -520,8 +528,10 @@ def append_history(result: dict, headline_row: dict, path: Path) -> None:
             "wedgejax_over_numpy": result["headline"]["wedgejax_over_numpy"],
             "wedgejax_over_python": result["headline"]["wedgejax_over_python"],
             "first_plan_warm_cache_s": result["compile"]["first_plan_warm_cache_s"],
-            "analyzer_pairs_per_s": {f"{a['devices']}{'' if a['adaptive'] else ' full'}":
-                                     a["pairs_per_s"] for a in result["analyzer"]},
+            "analyzer_pairs_per_s": {
+                f"{a['devices']}{'' if a['adaptive'] else ' full'}"
+                f"{'' if a.get('heap', True) else ' mmap'}": a["pairs_per_s"]
+                for a in result["analyzer"]},
             "floor_gb_per_s": result["bandwidth"]["2_thread_gb_per_s"],
             "ratio_to_floor": result["bandwidth"]["ratio_to_floor"]}
     with path.open("a") as f:
@@ -551,7 +561,8 @@ def report(result: dict) -> None:
               f"inputs {m['input_numpy_mib']:.0f} MiB), {m['pairs_per_s'] / 1e6:.2f} M pairs/s")
     print("\nanalyzer at its defaults:")
     for a in result["analyzer"]:
-        mode = "adaptive" if a["adaptive"] else "full"
+        mode = ("adaptive" if a["adaptive"] else "full") + (
+            "" if a.get("heap", True) else ", buffers mapped afresh (no keep_buffers_in_heap)")
         print(f"  {a['devices']} device(s), {mode}: {a['pairs_per_s']:.0f} pairs/s "
               f"({a['pairs']} pairs, {a['steady_s']:.2f} s steady, {a['first_s']:.2f} s first)")
     for a in result["analyzer_job"]:

@@ -16,6 +16,7 @@ imports.
 from importlib import metadata as _metadata
 
 from . import krobots
+from ._allocator import keep_buffers_in_heap
 from ._differentiable import COSTS, path_cost, plan_length, time_at_unit_speed, travelled_length
 from ._explain import DOMAIN_NAMES, explain
 from ._geometry import is_regular, lift, path_clearance
@@ -85,7 +86,7 @@ def __getattr__(name: str):
     raise AttributeError(f"module 'wedgejax' has no attribute {name!r}")
 
 __all__ = [
-    "krobots",
+    "krobots", "keep_buffers_in_heap",
     "Config", "Status", "validate", "status", "collides", "separation", "vertex_distance",
     "gamma_distance", "config_distance", "linear_min_separation",
     "homotopy", "retract",

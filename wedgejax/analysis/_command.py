@@ -120,7 +120,10 @@ def run(args: argparse.Namespace) -> int:
     """Run ``wedgejax analyze`` with parsed ``args``; returns the exit status (2: bad input)."""
     try:
         _start_processes(args)
+        from .._allocator import keep_buffers_in_heap
         from ._job import run_analysis
+
+        keep_buffers_in_heap()                 # chunk buffers from the heap: no page faults
         from ._options import AnalysisOptions
 
         sizes = {name: K_ROBOT_DEFAULTS[name] if args.robots != 2

@@ -147,7 +147,8 @@ def _host(c: Config) -> Config:
 
 def _drawn(kind: str, key, n: int, width: int, k: int
            ) -> Callable[[int, int], tuple[Config, Config]]:
-    """Pairs ``lo … hi − 1`` of a sampler, drawn a chunk at a time (one compiled shape)."""
+    """Pairs ``lo … hi − 1`` (at most ``width``) of a sampler, drawn ``width`` at a time (one
+    compiled shape; a pair depends only on its index)."""
     robots = {} if k == 2 else {"n_robots": k}
 
     def pairs(lo: int, hi: int) -> tuple[Config, Config]:
@@ -194,10 +195,11 @@ def _groups(resolution: int, pairs: int, targeted: int, n: int, node_slice: bool
 
         groups.append(_Group(name, s.shape[0], "start", False, grid))
     groups.append(_Group("random", pairs, "both", False,
-                         _drawn("random", k_random, n, width, k)))
+                         _drawn("random", k_random, n, max(1, min(width, pairs)), k)))
     for t, kind in enumerate(_sampling.TARGETS):
         groups.append(_Group(kind, targeted, "both", kind in ("U", "V", "W"),
-                             _drawn(kind, jax.random.fold_in(k_target, t), n, width, k)))
+                             _drawn(kind, jax.random.fold_in(k_target, t), n,
+                                    max(1, min(width, targeted)), k)))
     return groups, slices
 
 
@@ -240,6 +242,17 @@ def _manifest(options: AnalysisOptions, paths_fn, **job: Any) -> dict[str, Any]:
             "float": str(jnp.result_type(float))}
 
 
+def _drawn_once(pairs: Callable[[int, int], tuple[Config, Config]], lo: int, hi: int
+                ) -> Callable[[int, int], tuple[Config, Config]]:
+    """The pairs ``lo … hi − 1`` of one segment drawn in one call (one wait for the device per
+    segment, not per chunk), served a chunk at a time."""
+    start, goal = pairs(lo, hi)
+
+    def chunk(a: int, b: int) -> tuple[Config, Config]:
+        return start[a - lo:b - lo], goal[a - lo:b - lo]
+    return chunk
+
+
 def _measure_groups(folder: RunFolder, groups: list[_Group], options: AnalysisOptions, k_dirs,
                     paths_fn, segment: int, stages: _progress.Stages) -> dict[str, float]:
     """Measure and write this process's missing segments of every group; their timings."""
@@ -259,8 +272,9 @@ def _measure_groups(folder: RunFolder, groups: list[_Group], options: AnalysisOp
                                math.ceil(min(max(group.num, 1), (j + 1) * segment)
                                          / options.chunk_size))
                 folder.write(group.name, j, run_chunks(
-                    group.pairs, group.num, opts, jax.random.fold_in(k_dirs, g), paths_fn,
-                    todo=chunks, update=stage.update))
+                    _drawn_once(group.pairs, j * segment, min(group.num, (j + 1) * segment)),
+                    group.num, opts, jax.random.fold_in(k_dirs, g), paths_fn, todo=chunks,
+                    update=stage.update))
         if mine:
             timings[group.name] = time.perf_counter() - t0
     return timings
@@ -376,7 +390,7 @@ def run_analysis(out: str | os.PathLike, resolution: int = 256, pairs: int = 10*
     paths_fn = default_paths_fn(options.num_samples, n, k) if paths_fn is None else paths_fn
     k_samples, k_dirs = jax.random.split(jax.random.PRNGKey(int(seed)))
     groups, slices = _groups(int(resolution), int(pairs), int(targeted), n, node_slice,
-                             k_samples, options.chunk_size, k)
+                             k_samples, segment, k)
     stages = _progress.Stages(len(groups) + 1, progress and pid == 0 and state != "done")
     t0 = time.perf_counter()
     timings = {} if state == "done" else _measure_groups(folder, groups, options, k_dirs,

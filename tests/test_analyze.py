@@ -43,7 +43,7 @@ from wedgejax.analysis import (
     twins,
 )
 from wedgejax.analysis._kernel import Layout, _perturb_jit
-from wedgejax.analysis._moves import move, reaches_v
+from wedgejax.analysis._moves import move
 
 CHUNK = 64
 NUM = 96            # pairs per sampler call: one shape, so each sampler compiles once
@@ -95,10 +95,11 @@ def test_known_pairs(known: AnalysisResult, name: str) -> None:
         assert known.jump[i, -1] < 0.5 * known.jump[i, 0] or known.jump[i, -1] < 10 * DELTAS[-1]
 
 
-def test_predicted_set_is_what_a_move_of_delta_2_brings_to_v() -> None:
-    """Pairs that a rule "exactly one robot within δ₂ of v" called false positives: a robot
-    that a float32 move of δ₂ brings exactly to v (θ = 1 − 1.00017·10⁻⁴), and two robots both
-    within δ₂ of v (either can be moved to v)."""
+def test_no_move_lands_on_v_by_rounding_and_two_robots_near_v_are_predicted() -> None:
+    """Two kinds of pairs that a 10⁸-pair run scored wrongly: a robot at θ = 1 − 1.00017·10⁻⁴
+    (float32), whose move by δ₂ = 10⁻⁴ stops 1.7·10⁻⁸ short of v (1 + s rounds to 1: the
+    moved robot must not land on v), and two robots both within δ₂ of v (either can be moved
+    onto v: a predicted jump)."""
     f32 = np.float32
     start = Config.of([[0, 1], [1, 1]], np.asarray([[0.9531247615814209, 0.0990455150604248],
                                                     [8.106231689e-05, 3.2067298889e-05]], f32))
@@ -106,11 +107,14 @@ def test_predicted_set_is_what_a_move_of_delta_2_brings_to_v() -> None:
                                                    [0.6180987358093262, 0.18122148513793945]], f32))
     assert float(vertex_distance(goal.angle[0, 1])) > f32(DELTAS[-1])
     r = analyze(start, goal)
-    np.testing.assert_array_equal(r.discontinuous, [True, True])
-    np.testing.assert_array_equal(r.predicted, [True, True])
-    d2 = f32(DELTAS[-1])
-    angles = jnp.asarray([0.9998999834060669, 0.99989, 1e-4, 1.0001e-4, 0.0, 0.5], f32)
-    np.testing.assert_array_equal(reaches_v(angles, d2), [True, False, True, False, True, False])
+    np.testing.assert_array_equal(r.discontinuous, [False, True])
+    np.testing.assert_array_equal(r.predicted, [False, True])
+    s = jnp.asarray([[-1.0001659e-4 + 9.99999974738e-05, 0.25]], f32)         # 1 + s rounds to 1
+    moved, leaves, _ = move(Config.of([[0, 1]], np.asarray([[0.9998999834060669, 0.25]], f32)),
+                            jnp.asarray([[1.0, 0.0]], f32), jnp.asarray([[0, 1]], jnp.int32),
+                            jnp.asarray([DELTAS[-1]], f32), jnp.asarray([0]), False, 1e-7)
+    assert float(s[0, 0]) < 0 and float(moved.angle[0, 0]) == float(np.nextafter(f32(1), f32(0)))
+    assert not bool(leaves[0, 0])
 
 
 def test_near_vertex_is_steep_but_continuous(known: AnalysisResult) -> None:

@@ -204,7 +204,8 @@ def build_parser() -> argparse.ArgumentParser:
     from .analysis import _command
 
     _command.configure(sub)
-    f = sub.add_parser("figures", help="regenerate the paper's figures headlessly", **common)
+    f = sub.add_parser("figures", help="regenerate the paper's figures (and those of k robots) "
+                       "headlessly", **common)
     f.add_argument("--out", required=True, help="output folder (created if missing)")
     f.add_argument("--only", default=None,
                    help="comma-separated figure numbers, e.g. 9,13 (default: all)")

@@ -28,11 +28,10 @@ up), so J(δ) is large there but still shrinks linearly with δ.
 A at the same distance to v (α = β kept exactly); no robot reaches or crosses v; directions that
 leave the domain anyway are discarded.
 
-**Predicted set** (for precision and recall only): a perturbed endpoint with a robot that a move
-of length δ_2 brings to v (:func:`~wedgejax.analysis._moves.reaches_v`: within δ_2 of v, or
-rounded onto v by the move's arithmetic), i.e. within δ_2 of the true discontinuity set "a robot
-at v" — the detector's resolution, since an axis move carries a robot that close across v; on
-the slice grids this is exactly θ = 0.
+**Predicted set** (for precision and recall only): a perturbed endpoint with a robot within δ_2
+of v, i.e. within δ_2 of the true discontinuity set "a robot at v" — the detector's resolution,
+since an axis move carries a robot that close across v (a move that stops short of v never
+lands on it by rounding); on the slice grids this is exactly θ = 0.
 
 **k robots.** Every Config has k ≥ 1 robots on its last axis (``AnalysisOptions.n_robots``,
 ``run_analysis(..., n_robots=k)``, ``wedgejax analyze --robots k``). k = 2 is the paper's

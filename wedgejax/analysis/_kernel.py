@@ -27,12 +27,12 @@ import jax.numpy as jnp
 import numpy as np
 
 from .._jit import jit
-from .._space import Config, config_distance
+from .._space import Config, config_distance, vertex_distance
 from .._status import Status
 from .._types import Array, Bool, Float, Int
 from ._directions import Directions, make_directions, twins
 from ._model import domain_of, endpoint_kind, status_of, tie
-from ._moves import move, reaches_v, restrict
+from ._moves import move, restrict
 from ._options import CROSS_CENTER, AnalysisOptions
 
 __all__ = ["Layout", "Rows", "perturb", "compare", "judge", "chunk"]
@@ -193,11 +193,11 @@ def compare(start: Config, goal: Config, paths: Config, rows: Rows, deltas,
     jumps = jax.vmap(group_jumps)(paths, rows.target, rows.base).reshape(c, nd)
     jumps = jnp.where(jnp.isneginf(jumps), jnp.nan, jumps)              # NaN propagates
     valid = (status_of(start, n) == Status.OK) & (status_of(goal, n) == Status.OK)
-    # Predicted: a perturbed endpoint with a robot that a move of length δ_2 brings to v (the
-    # detector's resolution), i.e. within δ_2 of a configuration with a robot at v.
+    # Predicted: a perturbed endpoint with a robot within δ_2 of v (the detector's resolution:
+    # an axis move carries a robot that close across v), i.e. within δ_2 of a robot at v.
     d2 = deltas.astype(start.angle.dtype)[-1]
-    near = jnp.stack([jnp.any(reaches_v(start.angle, d2), -1),
-                      jnp.any(reaches_v(goal.angle, d2), -1)], 1)
+    near = jnp.stack([jnp.any(vertex_distance(start.angle) <= d2, -1),
+                      jnp.any(vertex_distance(goal.angle) <= d2, -1)], 1)
     predicted = jnp.any(near & jnp.asarray(opts.mask), -1)
     return dict(jump=jumps, predicted=predicted & valid,
                 domain=domain_of(start, goal, n), kind=rows.kinds, valid=valid,

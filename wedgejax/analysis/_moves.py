@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import jax.numpy as jnp
 
-from .._space import Config, robot_pairs
+from .._space import Config, below_one, robot_pairs
 from ._model import endpoint_kind
 from ._options import CROSS_CENTER, JPOINT
 
@@ -21,18 +21,12 @@ def _signed(angle):
     return jnp.where(angle <= 0.5, angle, angle - 1.0)
 
 
-def _wrap(s):
-    """The angle θ ∈ [0, 1) of a signed position s (a value that rounds to 1 is v)."""
-    angle = jnp.mod(s, 1.0)
-    return jnp.where(angle >= 1.0, 0.0, angle)
-
-
-def reaches_v(angle, delta):
-    """True where a move of length δ along its circle can bring a robot at ``angle`` to v, in
-    the arithmetic of :func:`move`: |s| ≤ δ, or s ± δ rounds to v (θ = 1 − 1.00017·10⁻⁴ in
-    float32 with δ = 10⁻⁴, say)."""
-    s = _signed(angle)
-    return (jnp.abs(s) <= delta) | (_wrap(s + delta) == 0) | (_wrap(s - delta) == 0)
+def _wrap(s, dtype):
+    """The angle θ ∈ [0, 1) of a signed position s in ``dtype``. A tiny negative s, whose
+    1 + s rounds to 1, becomes the largest float below 1: a move that stops short of v (or
+    crosses it) never lands on v by rounding (in float32, θ = 0.99989998 moved by 10⁻⁴)."""
+    angle = jnp.mod(s, 1.0).astype(dtype)
+    return jnp.where(angle >= 1.0, jnp.asarray(below_one(dtype), dtype), angle)
 
 
 def restrict(step, kinds, at_v, derived=None):
@@ -122,6 +116,6 @@ def move(cfg: Config, step, circle, delta, kind, restricted: bool, q: float, tie
         s_new = _follow(s, s_new, kind, tie, q)
     moved = s_new != s
     leaves = moved & ((s == 0) | (s * s_new <= 0))
-    angle = _wrap(s_new).astype(cfg.angle.dtype)
+    angle = _wrap(s_new, cfg.angle.dtype)
     new_circle = jnp.where(leaves, circle, cfg.circle)
     return Config(new_circle, angle), leaves, _blocked(cfg, s, s_new, new_circle, leaves)

@@ -1,8 +1,13 @@
 """Memory of streaming 10⁶ three-robot pairs through ``plan_paths_chunked`` (RSS before and
 at the peak, against the size all paths would take); prints one line."""
-import resource, time, numpy as np, jax.numpy as jnp, jax
+import time
+
+import numpy as np
+
 import wedgejax as wj
 from wedgejax.analysis import random_pairs
+
+
 def rss():
     return int(open("/proc/self/statm").read().split()[1]) * 4096 / 2**20
 s, g = random_pairs(1_000_000, 0, 3, n_robots=3)

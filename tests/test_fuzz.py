@@ -151,7 +151,8 @@ def _check_traced(circle, angle, t):
         return                                    # not an array type JAX can trace
     ref = reference_valid(circle, angle)
     ok = np.zeros(circle.shape[:-1], bool) if ref is None else ref
-    with jax.enable_x64(circle.dtype.itemsize == 8 or angle.dtype.itemsize == 8):
+    x64 = circle.dtype.itemsize == 8 or angle.dtype.itemsize == 8
+    with jax.enable_x64(x64):
         p, paths, dom, node, r, h, at = _traced(wj.Config(circle, angle), t)
     status = np.asarray(p.status)
     np.testing.assert_array_equal(status == 0, ok)
@@ -163,7 +164,8 @@ def _check_traced(circle, angle, t):
     t_ok = 0 <= t <= 1
     assert np.isnan(np.asarray(at.angle)).all() != t_ok
     if ok.any():
-        assert (np.asarray(wj.status(r, N))[ok] == 0).all()
+        with jax.enable_x64(x64):                  # r holds float64 angles only in that mode
+            assert (np.asarray(wj.status(r, N))[ok] == 0).all()
 
 
 @given(raw_configs())

@@ -72,6 +72,18 @@ def tol(dtype=None) -> float:
 
 
 @pytest.fixture
+def subprocess_env() -> dict[str, str]:
+    """The environment for a child Python process: it shares the suite's compilation cache."""
+    env = dict(os.environ)
+    cache = jax.config.jax_compilation_cache_dir
+    if cache:
+        env.update(JAX_COMPILATION_CACHE_DIR=str(cache),
+                   JAX_PERSISTENT_CACHE_MIN_COMPILE_TIME_SECS="0",
+                   JAX_PERSISTENT_CACHE_MIN_ENTRY_SIZE_BYTES="0")
+    return env
+
+
+@pytest.fixture
 def x64():
     """Run one test in float64, restoring the previous setting afterwards."""
     previous = jax.config.jax_enable_x64

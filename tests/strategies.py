@@ -38,23 +38,37 @@ def configs(draw, n_circles: int = 3, generic: bool = False) -> tuple[list[int],
             cb, tb = ca, (ta + draw(st.sampled_from([1e-6, -1e-6, 1e-4]))) % 1.0
         else:
             tb = draw(angles())
-    below_one = float(np.nextafter(np.float32(1), np.float32(0)))
-    ta, tb = (min(float(np.float32(x)), below_one) for x in (ta, tb))   # float32, in [0, 1)
-    cfg = wj.Config.of([ca, cb], [ta, tb])
-    if bool(wj.collides(cfg)):
+    ta, tb = _float32_angle(ta), _float32_angle(tb)
+    if _collide(ca, ta, cb, tb):
         # Move B off A by a small fixed amount (still an edge case, but valid).
-        tb = (ta + 1e-3) % 1.0
-        cfg = wj.Config.of([ca, cb], [ta, tb])
+        tb = _float32_angle((ta + 1e-3) % 1.0)
     if generic:
-        alpha, beta = min(ta, 1 - ta), min(tb, 1 - tb)
-        same = ca == cb
-        if (not same and abs(alpha - beta) < 0.02) or (same and abs(ta - tb) < 0.02):
-            tb = (tb + 0.25) % 1.0
-            tb = min(max(tb, 0.02), 0.98)
-            cfg = wj.Config.of([ca, cb], [ta, tb])
-        if bool(wj.is_node_point(cfg, n_circles)) or bool(wj.collides(cfg)):
-            cfg = wj.Config.of([0, min(1, n_circles - 1)], [0.2, 0.65])
-    return np.asarray(cfg.circle).tolist(), np.asarray(cfg.angle).tolist()
+        if _close(ca, ta, cb, tb):
+            tb = _float32_angle(min(max((tb + 0.25) % 1.0, 0.02), 0.98))
+        if _close(ca, ta, cb, tb):
+            ca, ta, cb, tb = 0, _float32_angle(0.2), min(1, n_circles - 1), _float32_angle(0.65)
+    return [ca, cb], [ta, tb]
+
+
+_BELOW_ONE = float(np.nextafter(np.float32(1), np.float32(0)))
+
+
+def _float32_angle(x: float) -> float:
+    """``x`` rounded to float32, kept in [0, 1)."""
+    return min(float(np.float32(x)), _BELOW_ONE)
+
+
+def _collide(ca: int, ta: float, cb: int, tb: float) -> bool:
+    """A and B at one point of the wedge: both at v, or one circle and one angle."""
+    return (ta == 0 and tb == 0) or (ca == cb and ta == tb)
+
+
+def _close(ca: int, ta: float, cb: int, tb: float) -> bool:
+    """Within 0.02 of a node point or of each other: on different circles α, β within 0.02
+    (α = β is a node point), on one circle θ_A, θ_B within 0.02."""
+    if ca == cb:
+        return abs(ta - tb) < 0.02
+    return abs(min(ta, 1 - ta) - min(tb, 1 - tb)) < 0.02
 
 
 def to_config(*pairs) -> wj.Config:

@@ -33,9 +33,9 @@ print(tuned, in_heap(big.ctypes.data), np.array_equal(before, after), int(big[-1
 """
 
 
-def _probe(tune: bool) -> list[str]:
+def _probe(tune: bool, env: dict[str, str]) -> list[str]:
     out = subprocess.run([sys.executable, "-c", _PROBE.format(tune=tune)], capture_output=True,
-                         text=True, check=True)
+                         text=True, check=True, env=env)
     return out.stdout.split()
 
 
@@ -48,6 +48,12 @@ def test_bad_thresholds_are_refused():
 
 
 @GLIBC
-def test_large_buffers_come_from_the_heap_and_paths_are_unchanged():
-    assert _probe(True) == ["True", "True", "True", "1"]
-    assert _probe(False) == ["False", "False", "True", "1"]     # glibc's default: a new mapping
+def test_large_buffers_come_from_the_heap_and_paths_are_unchanged(subprocess_env):
+    assert _probe(True, subprocess_env) == ["True", "True", "True", "1"]
+
+
+@GLIBC
+@pytest.mark.slow
+def test_without_the_call_large_buffers_are_mapped_apart(subprocess_env):
+    # glibc's default: a new mapping
+    assert _probe(False, subprocess_env) == ["False", "False", "True", "1"]

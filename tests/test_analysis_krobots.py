@@ -130,6 +130,7 @@ def test_a_move_past_a_third_robot_is_blocked() -> None:
         assert bool(b) == blocked, robot
 
 
+@pytest.mark.slow
 def test_one_robot() -> None:
     """k = 1 (X = Γ): the path jumps exactly where the robot starts or ends at v."""
     s, g = join(targeted_pairs("vertex", NUM, 7, n_robots=1), random_pairs(NUM, 8, n_robots=1))

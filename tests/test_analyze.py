@@ -346,10 +346,13 @@ def test_generic_pairs_plan_each_distinct_pair_once() -> None:
     assert np.all(target[base[:CHUNK * 25]] == -1)   # each pair's base row is its own
 
 
-@pytest.mark.parametrize("restricted", [False, True])
-def test_skipping_repeated_pairs_leaves_jumps_unchanged(restricted: bool) -> None:
+@pytest.mark.parametrize(("restricted", "every"), [
+    (False, 4), pytest.param(False, 1, marks=pytest.mark.slow),
+    pytest.param(True, 1, marks=pytest.mark.slow)])
+def test_skipping_repeated_pairs_leaves_jumps_unchanged(restricted: bool, every: int) -> None:
     """Planned packed (a chunk of j-point preimages overflows the reserve and is planned
-    again), J equals planning every direction: the same directions given explicitly."""
+    again), J equals planning every direction: the same directions given explicitly (for
+    every ``every``-th pair of the chunk that overflows)."""
     kinds = ("U", "W", "V") if restricted else ("random", "vertex", "random")
     parts = [random_pairs(CHUNK, 7) if k == "random" else targeted_pairs(k, CHUNK, 8 + i)
              for i, k in enumerate(kinds)]
@@ -360,7 +363,8 @@ def test_skipping_repeated_pairs_leaves_jumps_unchanged(restricted: bool) -> Non
     packed = np.asarray(jump(s, g, DELTAS, 4, key=9, restricted=restricted, chunk_size=CHUNK))
     assert np.isfinite(packed).mean() > 0.9
     # Every pair of the middle chunk (the one that overflows), a few of the others.
-    for i in [*range(0, CHUNK, 16), *range(CHUNK, 2 * CHUNK), *range(2 * CHUNK, 3 * CHUNK, 16)]:
+    for i in [*range(0, CHUNK, 16), *range(CHUNK, 2 * CHUNK, every),
+              *range(2 * CHUNK, 3 * CHUNK, 16)]:
         dirs = make_directions(jax.random.fold_in(jax.random.PRNGKey(9), i), num_random=4,
                                dtype=s.angle.dtype)
         one = np.asarray(jump(s[i], g[i], DELTAS, dirs, restricted=restricted,

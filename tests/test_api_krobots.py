@@ -18,7 +18,7 @@ import wedgejax.krobots as wk
 BATCH = 4
 """One batch size for the whole file (each kernel compiles once per (n, k))."""
 
-CASES = [(1, 3), (3, 3), *(pytest.param(*c, marks=pytest.mark.slow) for c in [(2, 1), (4, 4)])]
+CASES = [(3, 3), *(pytest.param(*c, marks=pytest.mark.slow) for c in [(1, 3), (2, 1), (4, 4)])]
 """(n, k): every n from 1 to 4 and k = 1, 3, 4 (n = 2 and 4 behind ``-m slow``)."""
 
 START3 = "A=1:0.2,B=2:0.7,C=3:0.5"
@@ -176,6 +176,7 @@ def test_clearance_of_three_robots_is_the_least_pair():
         paths.circle[0], paths.angle[0], paths.angle[1]).min(-1))
 
 
+@pytest.mark.slow
 def test_length_functionals_of_three_robots_have_central_difference_gradients(x64):
     start = wj.Config.of([[0, 1, 2], [0, 0, 1]], [[0.21, 0.62, 0.47], [0.2, 0.7, 0.35]])
     goal = wj.Config.of([[2, 2, 0], [1, 2, 2]], [[0.31, 0.77, 0.11], [0.6, 0.3, 0.8]])

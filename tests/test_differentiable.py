@@ -84,9 +84,7 @@ def evaluate(c0, c1, x) -> tuple[np.ndarray, np.ndarray]:
     return np.array([v for v, _ in rows]), np.stack([np.asarray(g) for _, g in rows])
 
 
-@with_x64
-@given(ca=circles, ta=angles, cb=circles, tb=angles, t=st.floats(0.02, 0.98))
-def test_gradients_match_finite_differences(x64, ca, ta, cb, tb, t) -> None:
+def _check_gradients(ca, ta, cb, tb, t) -> None:
     start, goal = Config.of(ca, ta), Config.of(cb, tb)
     assume(generic(start) and generic(goal))
     assume(away_from_breaks(start, goal, np.append(np.linspace(0, 1, SAMPLES)[1:-1], t)))
@@ -94,6 +92,19 @@ def test_gradients_match_finite_differences(x64, ca, ta, cb, tb, t) -> None:
     x = np.concatenate([ta, tb, [t]]).astype(np.float64)
     np.testing.assert_allclose(evaluate(c0, c1, x)[1], fd(lambda y: evaluate(c0, c1, y)[0], x),
                                rtol=1e-5, atol=1e-6)
+
+
+@settings(max_examples=3, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(ca=circles, ta=angles, cb=circles, tb=angles, t=st.floats(0.02, 0.98))
+def test_gradients_match_finite_differences(x64, ca, ta, cb, tb, t) -> None:
+    _check_gradients(ca, ta, cb, tb, t)
+
+
+@pytest.mark.slow
+@settings(max_examples=30, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(ca=circles, ta=angles, cb=circles, tb=angles, t=st.floats(0.02, 0.98))
+def test_gradients_match_finite_differences_thorough(x64, ca, ta, cb, tb, t) -> None:
+    _check_gradients(ca, ta, cb, tb, t)
 
 
 EDGE_CASES = {

@@ -41,7 +41,7 @@ def test_cpu_options_are_used_on_cpu() -> None:
     assert _jit.compiler_options() == _jit.CPU_OPTIONS
 
 
-@pytest.mark.parametrize("num_samples", [33, 129])
+@pytest.mark.parametrize("num_samples", [33, pytest.param(129, marks=pytest.mark.slow)])
 def test_options_leave_paths_bitwise_equal(num_samples: int) -> None:
     start, goal = _pairs()
     kw = dict(num_samples=num_samples, n_circles=3, route="zigzag")

@@ -5,9 +5,12 @@ from __future__ import annotations
 import jax.numpy as jnp
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from test_krobots_support import k_configs, stack
 
 import wedgejax as wj
-from wedgejax.krobots import format_k, parse_k, validate_k
+from wedgejax.krobots import format_k, parse_k, status_k, validate_k
 
 
 def test_parse_and_format_round_trip():
@@ -49,3 +52,12 @@ def test_validate_names_the_entry():
     with pytest.raises(TypeError):
         validate_k((0, 1), 3)
     assert validate_k(wj.Config.of([0, 1, 0], [0.1, 0.0, 0.9]), 2) is not None
+
+
+@settings(max_examples=4)
+@given(st.sampled_from([(1, 3), (2, 4), (3, 3), (4, 2)]).flatmap(
+    lambda nk: st.tuples(st.just(nk[0]), st.lists(k_configs(*nk), min_size=32, max_size=32))))
+def test_drawn_configurations_are_valid(case):
+    """The k-robot strategy checks collisions in plain Python: the library agrees."""
+    n, drawn = case
+    np.testing.assert_array_equal(status_k(stack(drawn), n), 0)

@@ -13,7 +13,7 @@ from test_krobots_support import gamma_distance, k_configs, pairwise_clearance, 
 import wedgejax as wj
 from wedgejax.krobots import CYCLIC_ORDER, plan_k, plan_paths_k, route_tables, sample_k, status_k
 
-FAST = [(1, 3), (2, 1), (3, 3), (4, 4)]
+FAST = [(1, 3), (2, 1), (3, 3)]            # (n, k); every n, k ≤ 4 in the slow runs
 ALL = [(n, k) for n in range(1, 5) for k in range(1, 5)]
 
 
@@ -97,8 +97,8 @@ def test_continuous_at_generic_pairs(case, robot, delta):
     assert d.max() < 100 * abs(delta)
 
 
-@pytest.mark.parametrize("n, k", [(3, 3), (2, 4), *(pytest.param(*c, marks=pytest.mark.slow)
-                                                  for c in [(2, 2), (4, 2)])])
+@pytest.mark.parametrize("n, k", [(3, 3), *(pytest.param(*c, marks=pytest.mark.slow)
+                                          for c in [(2, 4), (2, 2), (4, 2)])])
 def test_jump_at_a_robot_at_v(n, k):
     eps = 1e-5
     others = [((i + 1) % n, 0.3 + 0.4 * i / k) for i in range(1, k)]

@@ -7,7 +7,6 @@ import numpy as np
 from hypothesis import strategies as st
 
 import wedgejax as wj
-from wedgejax.krobots import status_k
 
 SPECIAL = (0.0, 0.5, 1e-6, 1 - 1e-6, 0.25, 0.75, 1 / 3, 2 / 3)
 
@@ -32,13 +31,18 @@ def k_configs(draw, n_circles: int, n_robots: int, generic: bool = False):
     # does) gives subnormals, which XLA:CPU flushes to the vertex.
     angles = [min(float(np.float32(a)), below_one) for a in angles]
     angles = [0.0 if 0 < a < 1e-30 else a for a in angles]
-    cfg = wj.Config.of(circles, angles)
-    if int(status_k(cfg, n_circles)) != 0 or (generic and not _generic(circles, angles)):
+    if _collision(circles, angles) or (generic and not _generic(circles, angles)):
         # A fixed valid stand-in: robot i on circle i mod n, spread on its circle.
         circles = [i % n_circles for i in range(n_robots)]
         angles = [float(np.float32((1 + i // n_circles) / (2 + (n_robots - 1) // n_circles)
                                    - 0.013 * (i + 1))) for i in range(n_robots)]
     return circles, angles
+
+
+def _collision(circles, angles) -> bool:
+    """Two robots at one point of the wedge: both at v, or one circle and one angle."""
+    points = [(0, 0.0) if a == 0 else (c, a) for c, a in zip(circles, angles, strict=True)]
+    return len(set(points)) < len(points)
 
 
 def _generic(circles, angles) -> bool:

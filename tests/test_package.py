@@ -69,11 +69,16 @@ def _is_package(name: str) -> bool:
 
 
 def test_import_loads_neither_matplotlib_nor_the_figures():
+    """``import wedgejax`` loads no rendering; ``wedgejax.render`` and its names load no
+    matplotlib and not the analyzer's maps."""
     code = ("import sys, wedgejax; print('matplotlib' in sys.modules, "
-            "any(m.startswith('wedgejax.render') for m in sys.modules))")
+            "any(m.startswith('wedgejax.render') for m in sys.modules)); "
+            "import wedgejax.krobots, wedgejax.render; "
+            "from wedgejax.render import EXTRA_FIGURES, animate_plan, animate_plan_k; "
+            "print('matplotlib' in sys.modules, 'wedgejax.render.maps' in sys.modules)")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                          check=True, cwd=PACKAGE.parent)
-    assert out.stdout.split() == ["False", "False"]
+    assert out.stdout.split() == ["False", "False", "False", "False"]
 
 
 def test_rendering_names_load_on_first_use():

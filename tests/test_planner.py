@@ -304,11 +304,19 @@ def test_zero_length_path_is_constant():
     assert float(wj.plan(p, p).length) == 0.0
 
 
-def test_chunked_stream_default_chunk_and_bad_chunks():
+def test_default_chunk_and_bad_chunks():
     for k in (2, 33, 129, 513, 4097, 10**5):
         c = wj.default_chunk(k)
         assert 1024 <= c <= 16384 and c & (c - 1) == 0          # a power of two in range
         assert c * k <= 2**22 or c == 1024                      # ≤ 17 MB per float32 output
+    start, goal = wj.Config.parse("A=1:0.2,B=2:0.7"), wj.Config.parse("A=3:0.4,B=3:0.9")
+    for bad in (0, -3, 2.5, True):
+        with pytest.raises(ValueError, match="chunk"):
+            wj.plan_paths_chunked(start, goal, 9, chunk=bad)
+
+
+@pytest.mark.slow
+def test_chunked_stream_with_the_default_chunk():
     rng = np.random.default_rng(5)
     start = wj.Config.of(rng.integers(0, 3, (3000, 2)), rng.uniform(0.01, 0.49, (3000, 2)))
     goal = wj.Config.of(rng.integers(0, 3, (3000, 2)), rng.uniform(0.51, 0.99, (3000, 2)))
@@ -316,9 +324,6 @@ def test_chunked_stream_default_chunk_and_bad_chunks():
     chunks = [np.array(c.angle) for c in wj.plan_paths_chunked(start, goal, 4097)]
     assert [len(c) for c in chunks] == [1024, 1024, 952]        # default_chunk(4097) = 1024
     np.testing.assert_array_equal(np.concatenate(chunks), ref.angle)
-    for bad in (0, -3, 2.5, True):
-        with pytest.raises(ValueError, match="chunk"):
-            wj.plan_paths_chunked(start, goal, 9, chunk=bad)
 
 
 def test_eager_validation_is_one_cached_kernel(caplog):

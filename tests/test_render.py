@@ -5,8 +5,6 @@ from __future__ import annotations
 
 import json
 import re
-import subprocess
-import sys
 from pathlib import Path
 
 import numpy as np
@@ -69,14 +67,6 @@ def test_bad_requests_raise():
         figure_spec(42)
     with pytest.raises(ValueError, match="format"):
         render_figures("/nonexistent", only=[1], fmt="jpg")
-
-
-def test_import_does_not_load_matplotlib():
-    code = ("import sys, wedgejax, wedgejax.krobots, wedgejax.render; "
-            "from wedgejax.render import EXTRA_FIGURES, animate_plan, animate_plan_k; "
-            "assert 'matplotlib' not in sys.modules, 'matplotlib imported'; "
-            "assert 'wedgejax.render.maps' not in sys.modules, 'maps imported'")
-    subprocess.run([sys.executable, "-c", code], check=True, cwd=ROOT)
 
 
 # -- rendering -------------------------------------------------------------------------------------

@@ -6,9 +6,9 @@ import jax
 import jax.numpy as jnp
 import numpy as np
 import pytest
-from hypothesis import given
+from hypothesis import given, settings
 from hypothesis import strategies as st
-from strategies import angles
+from strategies import angles, configs, to_config
 
 import wedgejax as wj
 
@@ -124,3 +124,13 @@ def test_linear_min_separation_is_exact(a0, a1, b0, b1, ca, cb):
     sampled = wj.gamma_distance(ca, path[:, 0], cb, path[:, 1])
     assert exact <= float(sampled.min()) + 1e-6
     assert float(sampled.min()) <= exact + 2 * float(jnp.abs(end - start).max()) / 20000 + 1e-6
+
+
+@settings(max_examples=3)
+@given(st.lists(configs(), min_size=64, max_size=64),
+       st.lists(configs(generic=True), min_size=64, max_size=64))
+def test_drawn_configurations_are_valid_and_generic_ones_avoid_node_points(edge, generic):
+    """The test strategies check collisions in plain Python: the library agrees."""
+    for drawn in (edge, generic):
+        np.testing.assert_array_equal(wj.status(to_config(*drawn)), 0)
+    assert not np.asarray(wj.is_node_point(to_config(*generic))).any()

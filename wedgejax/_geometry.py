@@ -26,6 +26,7 @@ from typing import NamedTuple
 
 import jax.numpy as jnp
 
+from ._jit import eager_jit
 from ._space import Config, robot_pairs, safe_divide
 from ._types import Array, Float, Host
 
@@ -50,6 +51,7 @@ def _wrap(x: Host) -> Host:
     return x - jnp.round(x)
 
 
+@eager_jit()
 def lift(paths: Config) -> Lift:
     """Lift a sample list: geodesic increments, a switching robot through the nearest v.
 
@@ -151,6 +153,7 @@ def path_clearance(paths: Config) -> Float[Array, "*batch P"]:
     return _piece_clearance(lift(paths))
 
 
+@eager_jit()
 def is_regular(paths: Config) -> Array:
     """True where every robot's every part is shorter than ½ (geodesics unique).
 

@@ -13,14 +13,15 @@ options are allowed only on a top-level ``jit``.
 from __future__ import annotations
 
 import functools
+import inspect
 import os
 from collections.abc import Callable
-from typing import Any
+from typing import Any, ParamSpec, TypeVar
 
 import jax
 import numpy as np
 
-__all__ = ["CPU_OPTIONS", "compiler_options", "is_concrete", "jit"]
+__all__ = ["CPU_OPTIONS", "compiler_options", "eager_jit", "is_concrete", "jit"]
 
 CPU_OPTIONS: dict[str, Any] = {
     "xla_cpu_use_fusion_emitters": False,
@@ -60,6 +61,79 @@ def is_concrete(*trees) -> bool:
         traced.
     """
     return not any(isinstance(x, jax.core.Tracer) for x in jax.tree_util.tree_leaves(trees))
+
+
+_P = ParamSpec("_P")
+_R = TypeVar("_R")
+
+
+def _is_array_container(x: Any) -> bool:
+    return isinstance(x, (list, tuple, dict))
+
+
+def _compilable(arguments: dict[str, Any]) -> bool:
+    """Whether every argument leaf is a concrete array that ``jax.jit`` takes as it is.
+
+    That is a NumPy or JAX array of a numeric dtype that JAX keeps (not, say, int64 with 64-bit
+    mode off, which ``jit`` would narrow before the function could check it), held directly by
+    the argument or by a pytree node such as :class:`~wedgejax.Config` (not by a list inside
+    it). Python scalars are left out: eagerly, arithmetic on them is done in double precision.
+    """
+    for arg in arguments.values():
+        for leaf in jax.tree_util.tree_leaves(arg, is_leaf=_is_array_container):
+            if isinstance(leaf, jax.core.Tracer) or not isinstance(leaf, (np.ndarray, jax.Array)):
+                return False
+            dtype = np.dtype(leaf.dtype)
+            if dtype.kind not in "biuf" or jax.dtypes.canonicalize_dtype(dtype) != dtype:
+                return False
+    return True
+
+
+def _hashable(x: Any) -> bool:
+    try:
+        hash(x)
+    except TypeError:
+        return False
+    return True
+
+
+def eager_jit(*, static_argnames: tuple[str, ...] = ()) -> Callable[[Callable[_P, _R]],
+                                                                    Callable[_P, _R]]:
+    """Compile the eager calls of a traceable function; trace it as it is everywhere else.
+
+    Called with concrete arrays (:func:`_compilable`) the function runs as one ``jax.jit``
+    dispatch, compiled once per shape, instead of one dispatch and one compilation per
+    operation. Called with traced arguments, or with anything else (Python scalars, lists,
+    objects it rejects with its own message), it runs as the undecorated function, so a kernel
+    that calls it traces the same operations as before.
+
+    Args:
+        static_argnames: the arguments that ``jax.jit`` treats as static (hashable Python
+            values such as ``n_circles``).
+
+    Returns:
+        A decorator keeping the function's name, docstring and signature.
+    """
+
+    def decorate(fun: Callable[_P, _R]) -> Callable[_P, _R]:
+        jitted = jax.jit(fun, static_argnames=static_argnames)
+        signature = inspect.signature(fun)
+
+        @functools.wraps(fun)
+        def call(*args: _P.args, **kwargs: _P.kwargs) -> _R:
+            try:
+                bound = signature.bind(*args, **kwargs).arguments
+            except TypeError:                  # a wrong call: let the function say so
+                return fun(*args, **kwargs)
+            dynamic = {k: v for k, v in bound.items() if k not in static_argnames}
+            static = [v for k, v in bound.items() if k in static_argnames]
+            if _compilable(dynamic) and all(_hashable(v) for v in static):
+                return jitted(*args, **kwargs)
+            return fun(*args, **kwargs)
+
+        return call
+
+    return decorate
 
 
 class _Kernel:

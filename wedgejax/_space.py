@@ -18,6 +18,7 @@ import jax
 import jax.numpy as jnp
 import numpy as np
 
+from ._jit import eager_jit
 from ._status import Status
 from ._types import Angles, Array, ArrayLike, Circles, Float, Int, Numeric, Scalar
 
@@ -360,6 +361,7 @@ def safe_divide(num, den, default: float = 0.0):
     return jnp.where(ok, num / jnp.where(ok, den, 1.0), default)
 
 
+@eager_jit()
 def vertex_distance(angle: Float[Numeric, "*batch"]) -> Scalar:
     """δ(θ) = min(θ, 1 − θ): geodesic distance from a point at angle θ to the vertex v.
 
@@ -372,6 +374,7 @@ def vertex_distance(angle: Float[Numeric, "*batch"]) -> Scalar:
     return jnp.minimum(angle, 1.0 - angle)
 
 
+@eager_jit()
 def gamma_distance(circle1: Int[Numeric, "*#b"], angle1: Float[Numeric, "*#b"],
                    circle2: Int[Numeric, "*#b"], angle2: Float[Numeric, "*#b"]) -> Scalar:
     """Geodesic distance on Γ: ``min(|θ−θ'|, 1−|θ−θ'|)`` on one circle, ``δ(θ)+δ(θ')`` otherwise.
@@ -402,6 +405,7 @@ def _by_pairs(x, pairs: np.ndarray):
     return x[..., pairs]
 
 
+@eager_jit()
 def config_distance(p: Config, q: Config) -> Scalar:
     """Distance on X: the largest of the robots' geodesic distances (product sup metric).
 
@@ -416,6 +420,7 @@ def config_distance(p: Config, q: Config) -> Scalar:
     return jnp.max(d, axis=-1)
 
 
+@eager_jit()
 def separation(cfg: Config) -> Scalar:
     """The least geodesic distance between two robots (0 exactly at a collision).
 
@@ -439,6 +444,7 @@ def separation(cfg: Config) -> Scalar:
                           cfg.circle[..., 1], cfg.angle[..., 1])
 
 
+@eager_jit()
 def linear_min_separation(circle: Circles, start: Angles, end: Angles) -> Scalar:
     """Exact minimum separation of the robots while each moves linearly in θ on its circle.
 
@@ -478,6 +484,7 @@ def linear_min_separation(circle: Circles, start: Angles, end: Angles) -> Scalar
     return jnp.where(same & crosses, 0.0, ends)
 
 
+@eager_jit()
 def collides(cfg: Config) -> Array:
     """True where two robots occupy the same point of Γ (the fat diagonal removed from Γᵏ).
 
@@ -490,6 +497,7 @@ def collides(cfg: Config) -> Array:
     return separation(cfg) == 0
 
 
+@eager_jit(static_argnames=("n_circles",))
 def status(cfg: Config, n_circles: int | None = 3) -> Int[Array, "*batch"]:
     """Per-configuration :class:`Status` code (0 = valid); traceable, usable inside ``jit``.
 

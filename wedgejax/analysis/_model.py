@@ -16,6 +16,7 @@ from __future__ import annotations
 import jax.numpy as jnp
 import numpy as np
 
+from .._jit import eager_jit
 from .._planner import domain, is_node_point
 from .._space import Config, status
 from .._types import Array, Int
@@ -36,6 +37,7 @@ def status_of(cfg: Config, n_circles: int) -> Int[Array, "*batch"]:
     return status(cfg, n_circles) if robots_of(cfg) == 2 else status_k(cfg, n_circles)
 
 
+@eager_jit(static_argnames=("n_circles",))
 def node_point(cfg: Config, n_circles: int):
     """True where r(P) is a node of the planner's graph (module docstring), for valid P."""
     if robots_of(cfg) == 2:
@@ -44,6 +46,7 @@ def node_point(cfg: Config, n_circles: int):
     return (s == 0) | (s == 1)
 
 
+@eager_jit(static_argnames=("n_circles",))
 def endpoint_kind(cfg: Config, n_circles: int) -> Int[Array, "*batch"]:
     """GENERIC, JPOINT (exactly one robot at v) or CROSS_CENTER (a node point otherwise:
     for k = 2 a cross-center preimage, for other k the preimage of a v-empty vertex)."""
@@ -52,6 +55,7 @@ def endpoint_kind(cfg: Config, n_circles: int) -> Int[Array, "*batch"]:
     return jnp.where(one_at_v, JPOINT, jnp.where(node, CROSS_CENTER, GENERIC)).astype(jnp.int32)
 
 
+@eager_jit(static_argnames=("n_circles",))
 def domain_of(start: Config, goal: Config, n_circles: int) -> Int[Array, "*batch"]:
     """0 = U', 1 = V', 2 = W' (how many endpoints are node points), −1 for an invalid pair."""
     if robots_of(start) == 2:

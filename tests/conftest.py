@@ -65,6 +65,17 @@ settings.register_profile("thorough", deadline=None, max_examples=500)
 settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "default"))
 
 
+def pytest_configure(config) -> None:
+    """One garbage collection, not pytest's five, when a worker ends: each pass walks every
+    object of the traced kernels (seconds per worker); unraisable exceptions are still
+    reported."""
+    try:
+        from _pytest.unraisableexception import gc_collect_iterations_key
+    except ImportError:                      # another pytest: its default
+        return
+    config.stash[gc_collect_iterations_key] = 1
+
+
 def tol(dtype=None) -> float:
     """Absolute tolerance for angle comparisons at the active float precision."""
     x64 = jax.config.jax_enable_x64 if dtype is None else np.dtype(dtype) == np.float64

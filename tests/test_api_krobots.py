@@ -232,13 +232,19 @@ def test_errors_say_what_is_wrong():
         wj.plan(start, wj.Config.parse("A=1:0.5,B=1:0.5,C=2:0.5"))
 
 
-def test_throw_for_three_robots_eagerly_and_inside_jit():
-    start, goal = wj.Config.parse(START3), wj.Config.parse(GOAL3)
+def test_throw_for_three_robots_eagerly():
+    goal = wj.Config.parse(GOAL3)
     bad = wj.Config.parse("A=1:0.5,B=1:0.5,C=2:0.5")
     with pytest.raises(ValueError, match="plan failed.*collision"):
         wj.plan(bad, goal, check=False, throw=True)
     with pytest.raises(ValueError, match="plan_paths failed.*collision"):
         wj.plan_paths(bad, goal, 9, check=False, throw=True)
+
+
+@pytest.mark.slow
+def test_throw_for_three_robots_inside_jit():
+    start, goal = wj.Config.parse(START3), wj.Config.parse(GOAL3)
+    bad = wj.Config.parse("A=1:0.5,B=1:0.5,C=2:0.5")
     run_plan = jax.jit(lambda s, g: wj.plan(s, g, throw=True))
     assert int(run_plan(start, goal).status) == wj.Status.OK
     with pytest.raises(Exception, match="collision"):

@@ -1,15 +1,20 @@
-"""The kernels' jit: XLA:CPU options that change speed, never results."""
+"""The kernels' jit: XLA:CPU options that change speed, never results; eager calls of the
+traceable functions compiled once per shape, with the same bits as running them op by op."""
 
 from __future__ import annotations
+
+import logging
 
 import jax
 import jax.numpy as jnp
 import numpy as np
 import pytest
 
+import wedgejax as wj
 from wedgejax import _jit
 from wedgejax._planner import _plan_jit, _plan_paths_jit, _sample_jit
 from wedgejax._space import Config
+from wedgejax.analysis._model import domain_of, endpoint_kind, node_point
 
 
 def _pairs(n: int = 4096, seed: int = 0) -> tuple[Config, Config]:
@@ -87,3 +92,100 @@ def test_unknown_option_falls_back(monkeypatch, fresh_options) -> None:
 def test_environment_turns_options_off(monkeypatch, fresh_options) -> None:
     monkeypatch.setenv("WEDGEJAX_CPU_OPTIONS", "0")
     assert _jit.compiler_options() is None
+
+
+# -- eager_jit -------------------------------------------------------------------------------------
+
+def _edge_configs(k: int, n: int, dtype) -> Config:
+    """64 configurations of k robots: random, at v, at the poles, near v, a NaN, a circle out of
+    range and (k > 1) a collision."""
+    rng = np.random.default_rng(10 * k + n)
+    special = np.array([0, 0.5, 1e-6, 1 - 1e-6, 0.25, 1 / 3, 0.99989998, 1e-38], dtype)
+    circle = rng.integers(0, n, (64, k)).astype(np.int32)
+    angle = rng.random((64, k)).astype(dtype)
+    angle[::3] = rng.choice(special, (len(angle[::3]), k))
+    angle[5, 0], circle[7, 0] = np.nan, n
+    if k > 1:
+        angle[9], circle[9] = angle[9, 0], circle[9, 0]
+    return Config.of(circle, angle)
+
+
+def _bitwise_equal(a, b) -> None:
+    for x, y in zip(jax.tree_util.tree_leaves(a), jax.tree_util.tree_leaves(b), strict=True):
+        x, y = np.asarray(x), np.asarray(y)
+        assert x.dtype == y.dtype and x.shape == y.shape
+        np.testing.assert_array_equal(x.view(np.uint8) if x.dtype.kind == "f" else x,
+                                      y.view(np.uint8) if y.dtype.kind == "f" else y)
+
+
+def _eager_calls(cfg: Config, n: int):
+    """(decorated function, arguments) of every function compiled on eager calls."""
+    c, a = cfg.circle, cfg.angle
+    ends = jnp.nan_to_num(a)
+    calls = [(wj.status, (cfg, n)), (wj.collides, (cfg,)), (wj.separation, (cfg,)),
+             (wj.vertex_distance, (a,)), (wj.config_distance, (cfg, cfg[::-1])),
+             (wj.linear_min_separation, (c, ends, jnp.clip(ends + 0.01, 0, 1))),
+             (wj.gamma_distance, (c[:, 0], a[:, 0], c[:, -1], a[:, -1]))]
+    valid = np.asarray(wj.status(cfg, n)) == 0
+    good = Config(c[valid], a[valid])
+    half = len(good.angle) // 2
+    paths = wj.plan_paths(good[:half], good[half:2 * half], 9, n)
+    calls += [(wj.lift, (paths,)), (wj.is_regular, (paths,))]
+    if n > 1:
+        calls += [(node_point, (good, n)), (endpoint_kind, (good, n)),
+                  (domain_of, (good[:half], good[half:2 * half], n))]
+    return calls
+
+
+@pytest.mark.parametrize("k", [2, pytest.param(3, marks=pytest.mark.slow)])
+def test_eager_calls_are_bitwise_the_op_by_op_body(k: int) -> None:
+    """Compiled eagerly, each function returns the bits its undecorated body gives op by op
+    on JAX arrays. (On NumPy arrays the body ran some operations in NumPy, which keeps
+    subnormals; compiled, XLA:CPU flushes them to zero as in every kernel.)"""
+    cfg = _edge_configs(k, 3, jnp.result_type(float))
+    for fun, args in _eager_calls(cfg, 3):
+        _bitwise_equal(fun(*args), fun.__wrapped__(*args))
+
+
+@pytest.mark.slow
+def test_eager_calls_in_float64_are_bitwise_the_op_by_op_body(x64) -> None:
+    cfg = _edge_configs(2, 3, np.float64)
+    for fun, args in _eager_calls(cfg, 3):
+        _bitwise_equal(fun(*args), fun.__wrapped__(*args))
+
+
+def test_eager_call_compiles_once_per_shape(caplog) -> None:
+    cfg = _edge_configs(2, 3, jnp.result_type(float))
+    shape = (11, 5, 2)                                        # a shape no other test uses
+    one = Config.of(np.resize(cfg.circle, shape), np.resize(cfg.angle, shape))
+    two = Config(one.circle[::-1], one.angle[::-1])
+    wj.collides(one)
+    with jax.log_compiles(True), caplog.at_level(logging.DEBUG):
+        caplog.clear()
+        np.testing.assert_array_equal(wj.collides(two), wj.collides.__wrapped__(two))
+        compiled = [r.getMessage() for r in caplog.records if "Compiling" in r.getMessage()]
+    assert not [m for m in compiled if "jit(collides)" in m], compiled
+
+
+def test_traced_calls_inline_the_body() -> None:
+    """Inside a user's jit the body is traced in place: no nested jit, the kernel unchanged."""
+    cfg = _edge_configs(2, 3, jnp.result_type(float))
+    jaxpr = jax.make_jaxpr(lambda c: wj.status(c, 3))(cfg)
+    assert not [e for e in jaxpr.eqns if e.primitive.name in ("pjit", "jit")
+                and "status" in str(e.params.get("name", ""))]
+    np.testing.assert_array_equal(jax.jit(lambda c: wj.status(c, 3))(cfg), wj.status(cfg, 3))
+
+
+def test_other_arguments_run_the_body_unchanged() -> None:
+    """Python scalars, lists and arrays that jit would narrow are not compiled: the body runs
+    as it is (so int64 circles past int32 are not wrapped to valid ones)."""
+    assert not _jit._compilable({"x": 0.3}) and not _jit._compilable({"x": [0.3]})
+    assert _jit._compilable({"x": np.float32([0.3])}) and _jit._compilable({"x": None})
+    assert float(wj.vertex_distance(0.8)) == float(wj.vertex_distance.__wrapped__(0.8))
+    big = Config(np.array([[2**32, 0]], np.int64), np.array([[0.2, 0.7]], np.float32))
+    if not jax.config.jax_enable_x64:
+        assert not _jit._compilable({"cfg": big})
+    assert int(wj.status(big, 3)[0]) != wj.Status.OK
+    assert int(wj.status(Config(big.circle % 2**32, big.angle), 3)[0]) == wj.Status.OK
+    with pytest.raises(TypeError, match="Config"):
+        wj.status("A=1:0.2,B=2:0.7")

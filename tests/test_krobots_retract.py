@@ -16,9 +16,9 @@ import wedgejax as wj
 from wedgejax.krobots import status_k
 from wedgejax.krobots._retract import homotopy_k, locate, normalized_distance, retract_k
 
-# Every (n, k) compiles its own kernels (about 1.5 s each on a loaded 2-core machine): the
-# default suite draws from a spread of sizes, the slow marker covers all n, k = 1 … 4.
-SIZES = [(1, 3), (2, 1), (2, 4), (3, 2), (3, 3), (4, 4)]
+# Every (n, k) compiles its own kernels: the default suite draws from a few sizes (n = 1, k = 1
+# and a larger graph among them), the slow marker covers all n, k = 1 … 4.
+SIZES = [(1, 3), (2, 1), (2, 4), (3, 3)]
 ALL = [(n, k) for n in range(1, 5) for k in range(1, 5)]
 
 

@@ -196,7 +196,7 @@ def test_path_at_agrees_with_sample(pairs, t):
     assert float(d.max()) < 1e-5
 
 
-@pytest.mark.parametrize("shape", [(), (7,), (3, 4)])
+@pytest.mark.parametrize("shape", [(), pytest.param((7,), marks=pytest.mark.slow), (3, 4)])
 def test_batch_shapes_match_one_by_one(shape):
     rng = np.random.default_rng(len(shape))
     size = int(np.prod(shape))
@@ -347,8 +347,9 @@ def test_eager_validation_is_one_cached_kernel(caplog):
 
 
 _BASELINE = Path(__file__).parent / "data" / "plan_paths_baseline.npz"
-_CASES = [(dt, n, route, k) for dt in ("float32", "float64") for n, route in
-          ((3, "zigzag"), (4, "shortest")) for k in (65, 129)]
+_CASES = [pytest.param(dt, n, route, k, marks=[pytest.mark.slow] if k == 129 else [])
+          for dt in ("float32", "float64") for n, route in ((3, "zigzag"), (4, "shortest"))
+          for k in (65, 129)]
 
 
 @pytest.mark.parametrize(("dtype", "n", "route", "k"), _CASES)

@@ -105,7 +105,10 @@ def eager_jit(*, static_argnames: tuple[str, ...] = ()) -> Callable[[Callable[_P
     dispatch, compiled once per shape, instead of one dispatch and one compilation per
     operation. Called with traced arguments, or with anything else (Python scalars, lists,
     objects it rejects with its own message), it runs as the undecorated function, so a kernel
-    that calls it traces the same operations as before.
+    that calls it traces the same operations as before. Compiled, the result has the bits of
+    the operations run one by one on JAX arrays (tested for every decorated function); on
+    NumPy input every operation now runs in XLA, which flushes subnormals to zero on CPU as in
+    every kernel.
 
     Args:
         static_argnames: the arguments that ``jax.jit`` treats as static (hashable Python

@@ -5,7 +5,7 @@
   between array dtypes in the library is an error in the tests, as in equinox's suite.
 - A persistent compilation cache (``.pytest_cache/jax``; ``WEDGEJAX_TEST_CACHE=0`` turns it off,
   ``WEDGEJAX_TEST_CACHE=DIR`` moves it) lets a second run of the suite reuse the first run's
-  compiled kernels.
+  compiled kernels; child Python processes share it (the ``subprocess_env`` fixture).
 - jaxtyping checks the array shapes and dtypes of the annotated functions of the core, k-robot
   and analyzer modules at run time (beartype, :data:`TYPECHECKED`); ``WEDGEJAX_TYPECHECK=0``
   turns it off.

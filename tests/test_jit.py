@@ -144,14 +144,18 @@ def test_eager_calls_are_bitwise_the_op_by_op_body(k: int) -> None:
     subnormals; compiled, XLA:CPU flushes them to zero as in every kernel.)"""
     cfg = _edge_configs(k, 3, jnp.result_type(float))
     for fun, args in _eager_calls(cfg, 3):
-        _bitwise_equal(fun(*args), fun.__wrapped__(*args))
+        with _jit.op_by_op():
+            reference = fun(*args)
+        _bitwise_equal(fun(*args), reference)
 
 
 @pytest.mark.slow
 def test_eager_calls_in_float64_are_bitwise_the_op_by_op_body(x64) -> None:
     cfg = _edge_configs(2, 3, np.float64)
     for fun, args in _eager_calls(cfg, 3):
-        _bitwise_equal(fun(*args), fun.__wrapped__(*args))
+        with _jit.op_by_op():
+            reference = fun(*args)
+        _bitwise_equal(fun(*args), reference)
 
 
 def test_eager_call_compiles_once_per_shape(caplog) -> None:

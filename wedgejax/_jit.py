@@ -12,16 +12,17 @@ options are allowed only on a top-level ``jit``.
 
 from __future__ import annotations
 
+import contextlib
 import functools
 import inspect
 import os
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from typing import Any, ParamSpec, TypeVar
 
 import jax
 import numpy as np
 
-__all__ = ["CPU_OPTIONS", "compiler_options", "eager_jit", "is_concrete", "jit"]
+__all__ = ["CPU_OPTIONS", "compiler_options", "eager_jit", "is_concrete", "jit", "op_by_op"]
 
 CPU_OPTIONS: dict[str, Any] = {
     "xla_cpu_use_fusion_emitters": False,
@@ -89,6 +90,20 @@ def _compilable(arguments: dict[str, Any]) -> bool:
     return True
 
 
+_OP_BY_OP = [False]
+
+
+@contextlib.contextmanager
+def op_by_op() -> Iterator[None]:
+    """Within this context :func:`eager_jit` functions run their operations one by one, as if
+    undecorated (the reference the compiled calls are tested against)."""
+    previous, _OP_BY_OP[0] = _OP_BY_OP[0], True
+    try:
+        yield
+    finally:
+        _OP_BY_OP[0] = previous
+
+
 def _hashable(x: Any) -> bool:
     try:
         hash(x)
@@ -124,6 +139,8 @@ def eager_jit(*, static_argnames: tuple[str, ...] = ()) -> Callable[[Callable[_P
 
         @functools.wraps(fun)
         def call(*args: _P.args, **kwargs: _P.kwargs) -> _R:
+            if _OP_BY_OP[0]:
+                return fun(*args, **kwargs)
             try:
                 bound = signature.bind(*args, **kwargs).arguments
             except TypeError:                  # a wrong call: let the function say so

@@ -122,28 +122,19 @@ def _formula(cfg: Config, n_circles: int | None, t=None) -> Config:
     return retract_k(cfg, n_circles) if t is None else homotopy_k(cfg, t, n_circles)
 
 
-def _checked(cfg, n_circles) -> Config:
-    """A public argument validated eagerly, converted under a trace."""
-    if is_concrete(cfg):
-        return validate(cfg, n_circles, "cfg")
-    return as_config(cfg, "cfg", robots=None)
+def _checked(cfg, n_circles, check: bool):
+    """(config, status) of a public argument: validated eagerly, else converted."""
+    if check and is_concrete(cfg):
+        cfg = validate(cfg, n_circles, "cfg")
+    else:
+        cfg = as_config(cfg, "cfg", robots=None)
+    return cfg, status(cfg, n_circles)
 
 
 def _mask(out: Config, code) -> Config:
     """Circle −1 and NaN angles where ``code`` is not OK (the failure value inside jit)."""
     bad = (code != Status.OK)[..., None]
     return Config(jnp.where(bad, -1, out.circle), jnp.where(bad, jnp.nan, out.angle))
-
-
-def _retract_masked(cfg: Config, n_circles: int | None) -> Config:
-    code = status(cfg, n_circles)
-    return _mask(_formula(cfg, n_circles), code)
-
-
-def _homotopy_masked(cfg: Config, t, n_circles: int | None) -> Config:
-    code = status(cfg, n_circles)
-    out = _formula(cfg, n_circles, t)
-    return _mask(out, jnp.broadcast_to(code, out.shape))
 
 
 def homotopy(cfg: Config, t: Float[Array, "*batch"] | float, n_circles: int | None = None, *,
@@ -173,7 +164,9 @@ def homotopy(cfg: Config, t: Float[Array, "*batch"] | float, n_circles: int | No
     _robots(cfg, n_circles)
     if not check:
         return _formula(cfg, n_circles, t)
-    return _homotopy_masked(_checked(cfg, n_circles), t, n_circles)
+    cfg, code = _checked(cfg, n_circles, check)
+    out = _formula(cfg, n_circles, t)
+    return _mask(out, jnp.broadcast_to(code, out.shape))
 
 
 def retract(cfg: Config, n_circles: int | None = None, *, check: bool = True) -> Config:
@@ -203,4 +196,5 @@ def retract(cfg: Config, n_circles: int | None = None, *, check: bool = True) ->
     _robots(cfg, n_circles)
     if not check:
         return _formula(cfg, n_circles)
-    return _retract_masked(_checked(cfg, n_circles), n_circles)
+    cfg, code = _checked(cfg, n_circles, check)
+    return _mask(_formula(cfg, n_circles), code)

@@ -6,6 +6,7 @@ import numpy as np
 from hypothesis import strategies as st
 
 import wedgejax as wj
+from wedgejax._space import below_one
 
 SPECIAL_ANGLES = (0.0, 0.5, 1e-6, 1 - 1e-6, 0.5 - 1e-6, 0.5 + 1e-6, 0.25, 0.75)
 
@@ -38,29 +39,27 @@ def configs(draw, n_circles: int = 3, generic: bool = False) -> tuple[list[int],
             cb, tb = ca, (ta + draw(st.sampled_from([1e-6, -1e-6, 1e-4]))) % 1.0
         else:
             tb = draw(angles())
-    ta, tb = _float32_angle(ta), _float32_angle(tb)
-    if _collide(ca, ta, cb, tb):
+    ta, tb = float32_angle(ta), float32_angle(tb)
+    if collision([ca, cb], [ta, tb]):
         # Move B off A by a small fixed amount (still an edge case, but valid).
-        tb = _float32_angle((ta + 1e-3) % 1.0)
+        tb = float32_angle((ta + 1e-3) % 1.0)
     if generic:
         if _close(ca, ta, cb, tb):
-            tb = _float32_angle(min(max((tb + 0.25) % 1.0, 0.02), 0.98))
+            tb = float32_angle(min(max((tb + 0.25) % 1.0, 0.02), 0.98))
         if _close(ca, ta, cb, tb):
-            ca, ta, cb, tb = 0, _float32_angle(0.2), min(1, n_circles - 1), _float32_angle(0.65)
+            ca, ta, cb, tb = 0, float32_angle(0.2), min(1, n_circles - 1), float32_angle(0.65)
     return [ca, cb], [ta, tb]
 
 
-_BELOW_ONE = float(np.nextafter(np.float32(1), np.float32(0)))
-
-
-def _float32_angle(x: float) -> float:
+def float32_angle(x: float) -> float:
     """``x`` rounded to float32, kept in [0, 1)."""
-    return min(float(np.float32(x)), _BELOW_ONE)
+    return min(float(np.float32(x)), below_one(np.float32))
 
 
-def _collide(ca: int, ta: float, cb: int, tb: float) -> bool:
-    """A and B at one point of the wedge: both at v, or one circle and one angle."""
-    return (ta == 0 and tb == 0) or (ca == cb and ta == tb)
+def collision(circles, angles) -> bool:
+    """Two robots at one point of the wedge: both at v, or one circle and one angle."""
+    points = [(0, 0.0) if a == 0 else (c, a) for c, a in zip(circles, angles, strict=True)]
+    return len(set(points)) < len(points)
 
 
 def _close(ca: int, ta: float, cb: int, tb: float) -> bool:

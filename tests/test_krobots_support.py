@@ -5,6 +5,7 @@ from __future__ import annotations
 import jax
 import numpy as np
 from hypothesis import strategies as st
+from strategies import collision, float32_angle
 
 import wedgejax as wj
 
@@ -26,23 +27,16 @@ def k_configs(draw, n_circles: int, n_robots: int, generic: bool = False):
         angle = st.one_of(st.floats(0, 1, exclude_max=True, width=32, allow_subnormal=False),
                           st.sampled_from(SPECIAL))
     angles = draw(st.lists(angle, min_size=n_robots, max_size=n_robots))
-    below_one = float(np.nextafter(np.float32(1), np.float32(0)))
     # Angles within a few float32 ulps of the smallest normal are left out: scaling them (as H
     # does) gives subnormals, which XLA:CPU flushes to the vertex.
-    angles = [min(float(np.float32(a)), below_one) for a in angles]
+    angles = [float32_angle(a) for a in angles]
     angles = [0.0 if 0 < a < 1e-30 else a for a in angles]
-    if _collision(circles, angles) or (generic and not _generic(circles, angles)):
+    if collision(circles, angles) or (generic and not _generic(circles, angles)):
         # A fixed valid stand-in: robot i on circle i mod n, spread on its circle.
         circles = [i % n_circles for i in range(n_robots)]
         angles = [float(np.float32((1 + i // n_circles) / (2 + (n_robots - 1) // n_circles)
                                    - 0.013 * (i + 1))) for i in range(n_robots)]
     return circles, angles
-
-
-def _collision(circles, angles) -> bool:
-    """Two robots at one point of the wedge: both at v, or one circle and one angle."""
-    points = [(0, 0.0) if a == 0 else (c, a) for c, a in zip(circles, angles, strict=True)]
-    return len(set(points)) < len(points)
 
 
 def _generic(circles, angles) -> bool:

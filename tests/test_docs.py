@@ -38,22 +38,23 @@ def test_nothing_points_outside_the_repository():
     files = [ROOT / "README.md", *PAGES, *(ROOT / "examples").glob("*.py"),
              *(ROOT / "wedgejax" / "render").glob("_*.py"), ROOT / "wedgejax" / "_jit.py",
              ROOT / "wedgejax" / "_homology.py", ROOT / "figures" / "README.md"]
-    outside = re.compile(r"share[d]/|SPEC|FIGURES\.md|\b[Ii]ssues?\b|(?<![\w&])#\d{1,3}\b")
-    for path in files:
-        for k, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1):
-            assert not outside.search(line), f"{path.relative_to(ROOT)}:{k}: {line}"
+    _no_line_matches(files, r"share[d]/|SPEC|FIGURES\.md|\b[Ii]ssues?\b|(?<![\w&])#\d{1,3}\b")
 
 
 def test_no_file_points_to_sources_outside_the_repository():
     """No text file of the repository names the sources it was written from."""
-    outside = re.compile(r"share[d]/|SPEC\.md|FIGURES\.md")
     files = [ROOT / name for name in ("README.md", "CHANGELOG.md", "pyproject.toml",
                                       "mkdocs.yml")]
     for folder, pattern in (("docs", "*.md"), ("docs", "*.py"), ("wedgejax", "*.py"),
                             ("tests", "*.py"), ("examples", "*.py"), ("experiments", "*.py"),
                             (".ci", "*")):
         files += sorted((ROOT / folder).rglob(pattern))
-    for path in (p for p in files if p.is_file()):
+    _no_line_matches([p for p in files if p.is_file()], r"share[d]/|SPEC\.md|FIGURES\.md")
+
+
+def _no_line_matches(files, pattern: str) -> None:
+    outside = re.compile(pattern)
+    for path in files:
         for k, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1):
             assert not outside.search(line), f"{path.relative_to(ROOT)}:{k}: {line}"
 

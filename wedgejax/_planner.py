@@ -260,7 +260,9 @@ def _move_codes(n_circles: int) -> tuple[np.ndarray, int]:
         raise AssertionError("move angles must be 0, 1/2 or 1")
     fields = [*twice.astype(np.int64).T, *moves["circle"].astype(np.int64).T]
     shifts = [0, 2, 4, 6, 8, 8 + width]
-    code = sum(f << s for f, s in zip(fields, shifts, strict=True))
+    code = np.zeros(len(twice), np.int64)
+    for f, s in zip(fields, shifts, strict=True):
+        code += f << s
     return code.astype(np.int32), width
 
 

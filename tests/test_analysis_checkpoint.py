@@ -4,6 +4,11 @@ from __future__ import annotations
 
 import json
 import os
+import re
+import stat
+import subprocess
+import sys
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
@@ -15,6 +20,7 @@ from wedgejax.analysis import (
     AnalysisResult,
     Tally,
     _checkpoint,
+    _job,
     analyze_pairs,
     random_pairs,
     run_analysis,
@@ -57,18 +63,24 @@ def crash_after(monkeypatch, count: int) -> list:
 
 
 @pytest.mark.slow
-def test_resume_after_a_crash_equals_one_run(tmp_path, monkeypatch, reference) -> None:
+def test_resume_after_a_crash_equals_one_run(tmp_path, monkeypatch, reference, capsys) -> None:
     written = crash_after(monkeypatch, 5)
     with pytest.raises(Crash):
         run_analysis(tmp_path, **SMALL)
     assert len(written) == 5 and not (tmp_path / "summary.json").exists()
     monkeypatch.undo()
     again = crash_after(monkeypatch, 10**6)
-    run = run_analysis(tmp_path, **SMALL)
+    capsys.readouterr()
+    run = run_analysis(tmp_path, **{**SMALL, "progress": True})
     assert run.state == "resume"
+    total = len(written) + len(again)
+    assert re.search(rf"resuming {re.escape(str(tmp_path))}: 5 of {total} segments done "
+                     rf"\(\d+ of {run.summary['total_pairs']:,} pairs\), {total - 5} to measure",
+                     capsys.readouterr().err)
     assert not set(written) & set(again)                       # nothing measured twice
-    total = sum(len(os.listdir(tmp_path / "chunks" / g)) for g in os.listdir(tmp_path / "chunks"))
+    total = len(list((tmp_path / "chunks").glob("*/*.npz")))
     assert total == len(written) + len(again)
+    assert total == len(list((tmp_path / "chunks").glob("*/*.npz.sha256")))
     assert stable(run.summary) == stable(reference)
     with open(tmp_path / "summary.json") as fh:
         assert stable(json.load(fh)) == stable(reference)
@@ -118,6 +130,104 @@ def test_atomic_write_leaves_old_file_on_failure(tmp_path) -> None:
     with pytest.raises(Crash):
         _checkpoint.atomic_write(path, broken)
     assert open(path, "rb").read() == b"old" and os.listdir(tmp_path) == ["f.json"]
+
+
+def test_resume_line_counts_segments_and_pairs(tmp_path) -> None:
+    folder = _checkpoint.RunFolder(tmp_path, {})
+    for j in (0, 2):
+        folder.write("random", j, _dummy_result(2))
+    folder.write("vertex", 0, _dummy_result(2))
+    groups = [SimpleNamespace(name="random", num=250), SimpleNamespace(name="vertex", num=40)]
+    assert _job._resume_line(folder, groups, 100) == (
+        f"resuming {tmp_path}: 3 of 4 segments done (190 of 290 pairs), 1 to measure")
+
+
+@pytest.mark.parametrize(("umask", "mode"), [(0o022, 0o644), (0o077, 0o600), (0o002, 0o664)])
+def test_written_files_follow_the_umask(tmp_path, umask, mode) -> None:
+    previous = os.umask(umask)
+    try:
+        _checkpoint.atomic_write(str(tmp_path / "f.json"), lambda fh: fh.write(b"{}"))
+        folder = _checkpoint.RunFolder(tmp_path / "run", {})
+        folder.write("random", 0, _dummy_result(3))
+    finally:
+        os.umask(previous)
+    assert stat.S_IMODE(os.stat(tmp_path / "f.json").st_mode) == mode
+    for f in (tmp_path / "run" / "chunks" / "random").iterdir():
+        assert stat.S_IMODE(f.stat().st_mode) == mode, f.name
+
+
+def _dummy_result(num: int, seed: int = 0) -> AnalysisResult:
+    """A result with every field filled (the folder stores arrays; it does not judge them)."""
+    rng = np.random.default_rng(seed)
+    cfg = Config(rng.integers(0, 3, (num, 2)).astype(np.int32),
+                 rng.random((num, 2)).astype(np.float32))
+    return AnalysisResult(start=cfg, goal=cfg, jump=rng.random((num, 2)),
+                          discontinuous=rng.random(num) < 0.5, predicted=rng.random(num) < 0.5,
+                          domain=rng.integers(0, 3, num), kind=rng.integers(0, 4, (num, 2)),
+                          valid=np.ones(num, bool), directions=rng.integers(0, 9, (num, 2)),
+                          perturbed=rng.random((num, 2)) < 0.5, restricted=np.zeros(num, bool),
+                          measured=np.ones((num, 2), bool), deltas=(1e-3, 1e-4))
+
+
+def test_segments_round_trip_with_their_checksums(tmp_path) -> None:
+    folder = _checkpoint.RunFolder(tmp_path, {})
+    result = _dummy_result(5)
+    folder.write("random", 3, result)
+    assert folder.done("random") == {3} and folder.verify("random", [3]) == []
+    back = folder.read("random", 3)
+    np.testing.assert_array_equal(back.jump, result.jump)
+    np.testing.assert_array_equal(back.start.angle, result.start.angle)
+    assert back.deltas == result.deltas
+
+
+def test_a_corrupt_or_unchecked_segment_is_removed_and_measured_again(tmp_path) -> None:
+    folder = _checkpoint.RunFolder(tmp_path, {})
+    for j in range(3):
+        folder.write("random", j, _dummy_result(4, seed=j))
+    seg = tmp_path / "chunks" / "random"
+    data = bytearray((seg / "00000001.npz").read_bytes())
+    data[len(data) // 2] ^= 0xFF                               # one flipped byte
+    (seg / "00000001.npz").write_bytes(bytes(data))
+    with pytest.raises(ValueError, match="does not match its checksum"):
+        folder.read("random", 1)
+    (seg / "00000002.npz.sha256").unlink()                     # written, checksum lost
+    assert folder.done("random") == {0, 1}
+    assert folder.verify("random", range(3)) == [1, 2]
+    assert folder.done("random") == {0}
+    assert sorted(p.name for p in seg.iterdir()) == ["00000000.npz", "00000000.npz.sha256"]
+
+
+def test_a_second_writer_is_refused_naming_the_folder_and_the_other_process(tmp_path) -> None:
+    folder = _checkpoint.RunFolder(tmp_path, {})
+    code = ("import fcntl, os, sys, time\n"
+            "fd = os.open(sys.argv[1], os.O_RDWR | os.O_CREAT)\n"
+            "fcntl.flock(fd, fcntl.LOCK_EX)\n"
+            "os.write(fd, b'process 4242 on elsewhere')\n"
+            "print('locked', flush=True)\n"
+            "time.sleep(60)\n")
+    holder = subprocess.Popen([sys.executable, "-c", code, str(tmp_path / ".lock-0")],
+                              stdout=subprocess.PIPE, text=True)
+    try:
+        assert holder.stdout is not None and holder.stdout.readline().strip() == "locked"
+        with pytest.raises(_checkpoint.FolderLocked,
+                           match=rf"{re.escape(str(tmp_path))} is being written by process "
+                                 "4242 on elsewhere"), folder.lock(0):
+            pass
+        with folder.lock(1):                                   # another process index: free
+            pass
+    finally:
+        holder.kill()                                          # the OS releases its lock
+        holder.wait()
+    with folder.lock(0), folder.lock(0):                       # free again, and re-entrant
+        assert f"process {os.getpid()}" in (tmp_path / ".lock-0").read_text()
+
+
+def test_a_refused_folder_gets_no_lock_file(tmp_path) -> None:
+    (tmp_path / "notes.txt").write_text("mine")
+    with pytest.raises(ValueError, match="holds other files"), \
+            _checkpoint.RunFolder(tmp_path, {}).lock(0):
+        pass
+    assert os.listdir(tmp_path) == ["notes.txt"]
 
 
 @pytest.fixture(scope="module")

@@ -2,6 +2,10 @@
 
 from __future__ import annotations
 
+import subprocess
+import sys
+import time
+
 import pytest
 
 from wedgejax._cli import main
@@ -78,3 +82,33 @@ def test_analysis_modules_do_not_draw() -> None:
                 names.append(("." * node.level) + (node.module or ""))
         drawing = [n for n in names if "matplotlib" in n or "render" in n]
         assert drawing == ([] if path.name != "_command.py" else ["wedgejax.render.maps"]), path
+
+
+@pytest.mark.slow
+def test_a_second_analyze_on_the_same_folder_is_refused(capsys, tmp_path, subprocess_env) -> None:
+    out = tmp_path / "run"
+    first = subprocess.Popen([sys.executable, "-m", "wedgejax", "analyze", "--out", str(out),
+                              "--pairs", str(10**7)], env=subprocess_env,
+                             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    try:
+        deadline = time.monotonic() + 120
+        while not (out / ".lock-0").is_file() or "process" not in (out / ".lock-0").read_text():
+            assert first.poll() is None and time.monotonic() < deadline, "no first writer"
+            time.sleep(0.2)
+        code, err = run(capsys, ["--out", str(out), "--pairs", str(10**7)])
+        assert code == 2 and "Traceback" not in err, err
+        assert f"{out} is being written by process {first.pid} on " in err, err
+    finally:
+        first.kill()
+        first.wait()
+    assert not (out / "summary.json").exists()
+
+
+@pytest.mark.slow
+def test_one_robot_runs_and_says_so(capsys, tmp_path) -> None:
+    code = main(["analyze", "--out", str(tmp_path), "--robots", "1", "--resolution", "2",
+                 "--pairs", "64", "--targeted", "16", "--chunk-size", "64"])
+    out = capsys.readouterr().out
+    assert code == 0, out
+    assert "one robot: nothing to collide with" in out and "precision 1.0000, recall 1.0000" in out
+    assert (tmp_path / "summary.json").is_file()

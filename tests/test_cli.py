@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import subprocess
+import sys
+
 import pytest
 
 from wedgejax._cli import main
@@ -51,6 +54,17 @@ def test_plan_misspelled_flag_is_named(capsys):
     assert "required" not in line
 
 
+@pytest.mark.parametrize(("argv", "needles"), [
+    (["analize"], ("unknown command 'analize'", "did you mean 'analyze'")),
+    (["analize", "--out", "x"], ("unknown command 'analize'", "did you mean 'analyze'")),
+    (["plann", *GOOD], ("unknown command 'plann'", "did you mean 'plan'")),
+    (["xyz"], ("unknown command 'xyz'", "analyze, figures, plan")),
+])
+def test_misspelled_command_is_named_with_the_closest_one(capsys, argv, needles):
+    line = one_line_error(capsys, argv, *needles)
+    assert "unknown option" not in line and "invalid choice" not in line
+
+
 @pytest.mark.parametrize("argv", [
     ["plan", *GOOD, "--circles", "0"],
     ["plan", *GOOD, "--circles", "x"],
@@ -94,7 +108,8 @@ def test_analyze_user_errors_are_one_line(capsys, tmp_path, monkeypatch):
         raise FileExistsError(17, "File exists", out)
 
     monkeypatch.setattr(analyze, "run_analysis", exists)
-    one_line_error(capsys, ["analyze", "--out", str(a_file)], "File exists")
+    one_line_error(capsys, ["analyze", "--out", str(tmp_path / "new")], "File exists")
+    one_line_error(capsys, ["analyze", "--out", str(a_file)], "is an existing file")
     one_line_error(capsys, ["analyze", "--out", str(tmp_path), "--strat", "1"], "--strat")
 
 
@@ -139,3 +154,34 @@ def test_plan_never_prints_a_point_beside_the_pole_as_the_pole(capsys):
     code, out, _ = run(capsys, ["plan", "--start", "A=1:0.3,B=2:0.70", "--goal",
                                 "A=3:0.40,B=3:0.90"])
     assert code == 0 and "θ = 0.5 " not in out and "θ = 0.5\n" not in out
+
+
+def test_compilation_cache_folder_follows_the_environment(monkeypatch, tmp_path) -> None:
+    from wedgejax._cli import compilation_cache_dir
+
+    for name in ("WEDGEJAX_CACHE", "WEDGEJAX_CACHE_DIR", "JAX_COMPILATION_CACHE_DIR"):
+        monkeypatch.delenv(name, raising=False)
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
+    assert compilation_cache_dir() == str(tmp_path / "wedgejax" / "jax")
+    monkeypatch.delenv("XDG_CACHE_HOME")
+    monkeypatch.setenv("HOME", str(tmp_path / "home"))
+    assert compilation_cache_dir() == str(tmp_path / "home" / ".cache" / "wedgejax" / "jax")
+    monkeypatch.setenv("WEDGEJAX_CACHE_DIR", str(tmp_path / "mine"))
+    assert compilation_cache_dir() == str(tmp_path / "mine")
+    monkeypatch.setenv("JAX_COMPILATION_CACHE_DIR", str(tmp_path / "jax's"))
+    assert compilation_cache_dir() is None                    # JAX's own setting is kept
+    monkeypatch.delenv("JAX_COMPILATION_CACHE_DIR")
+    monkeypatch.setenv("WEDGEJAX_CACHE", "0")
+    assert compilation_cache_dir() is None
+
+
+@pytest.mark.slow
+def test_plan_fills_the_cache_and_prints_the_same_from_it(tmp_path, subprocess_env) -> None:
+    env = {k: v for k, v in subprocess_env.items() if not k.startswith("JAX_")}
+    cmd = [sys.executable, "-m", "wedgejax", "plan", *GOOD]
+    runs = [subprocess.run(cmd, env={**env, "WEDGEJAX_CACHE_DIR": str(tmp_path / "c")},
+                           capture_output=True, text=True, check=True) for _ in range(2)]
+    assert any((tmp_path / "c").iterdir()), "nothing was cached"
+    off = subprocess.run(cmd, env={**env, "WEDGEJAX_CACHE": "0"}, capture_output=True,
+                         text=True, check=True)
+    assert runs[0].stdout == runs[1].stdout == off.stdout

@@ -57,6 +57,38 @@ def _version() -> str:
         return __version__
 
 
+# -- the compilation cache -----------------------------------------------------------------------
+
+def compilation_cache_dir() -> str | None:
+    """Where the command line keeps JAX's persistent compilation cache, or None for no cache.
+
+    ``WEDGEJAX_CACHE=0`` turns it off; ``WEDGEJAX_CACHE_DIR`` names the folder; otherwise it is
+    ``wedgejax/jax`` in the user's cache folder (``$XDG_CACHE_HOME``, default ``~/.cache``). A
+    cache that JAX was already given (``JAX_COMPILATION_CACHE_DIR``, or
+    ``jax.config.jax_compilation_cache_dir``) is left as it is: then this returns None.
+    """
+    if os.environ.get("WEDGEJAX_CACHE", "1") == "0" or os.environ.get(
+            "JAX_COMPILATION_CACHE_DIR"):
+        return None
+    if os.environ.get("WEDGEJAX_CACHE_DIR"):
+        return os.environ["WEDGEJAX_CACHE_DIR"]
+    base = os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache")
+    return os.path.join(base, "wedgejax", "jax")
+
+
+def _use_compilation_cache() -> None:
+    """Reuse compiled kernels across runs of the command line (:func:`compilation_cache_dir`)."""
+    folder = compilation_cache_dir()
+    if folder is None:
+        return
+    import jax
+
+    if jax.config.jax_compilation_cache_dir:       # set by the caller (a test session, say)
+        return
+    jax.config.update("jax_compilation_cache_dir", folder)
+    jax.config.update("jax_persistent_cache_min_compile_time_secs", 0.0)
+
+
 # -- plan ----------------------------------------------------------------------------------------
 
 def _check_circles(n: int) -> None:
@@ -216,11 +248,18 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def _unknown_options(parser: argparse.ArgumentParser, argv: list[str]) -> None:
-    """Name a misspelled option (``--strat``) before argparse reports a missing one."""
+    """Name a misspelled command (``analize``) or option (``--strat``), with the closest valid
+    one, before argparse reports something else (a missing option, an option of the wrong
+    command)."""
     sub: dict[str, argparse.ArgumentParser] = (
         cast(dict[str, argparse.ArgumentParser], parser._subparsers._group_actions[0].choices)
         if parser._subparsers else {})
     command = next((a for a in argv if not a.startswith("-")), None)
+    if command is not None and sub and command not in sub:
+        close = difflib.get_close_matches(command, sorted(sub), n=1)
+        hint = f"; did you mean '{close[0]}'?" if close else ""
+        raise UsageError(f"unknown command '{command}' (the commands are "
+                         f"{', '.join(sorted(sub))}){hint}")
     target = sub.get(command, parser) if command else parser
     known = {s for action in target._actions for s in action.option_strings}
     known |= {s for action in parser._actions for s in action.option_strings}
@@ -250,6 +289,7 @@ def main(argv: list[str] | None = None) -> int:
         _unknown_options(parser, argv)
         args = parser.parse_args(argv)
         command = f"wedgejax {args.command}"
+        _use_compilation_cache()
         return args.func(args)
     except UsageError as err:
         print(f"{command}: error: {err}", file=sys.stderr)

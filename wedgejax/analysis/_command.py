@@ -94,6 +94,9 @@ def _maps(out: str, run: Any, n: int) -> list[str]:
 def _report(out: str, summary: dict[str, Any], state: str) -> None:
     if state == "done":
         print(f"{out} holds a finished analysis with these options; its verdict:")
+    if summary.get("n_robots") == 1:
+        print("one robot: nothing to collide with; the planner still jumps where the robot is "
+              "at v, and a run draws no slice maps (a slice varies two robots)")
     precision, recall = summary["precision"], summary["recall"]
     print(f"{summary['samples']:,} pairs analyzed, {summary['discontinuous']:,} discontinuous; "
           f"precision {precision if precision is None else f'{precision:.4f}'}, recall "
@@ -120,12 +123,26 @@ def run(args: argparse.Namespace) -> int:
     """Run ``wedgejax analyze`` with parsed ``args``; returns the exit status (2: bad input)."""
     try:
         _start_processes(args)
+        import jax
+
         from .._allocator import keep_buffers_in_heap
-        from ._job import run_analysis
+        from ._checkpoint import RunFolder
 
         keep_buffers_in_heap()                 # chunk buffers from the heap: no page faults
-        from ._options import AnalysisOptions
+        with RunFolder(args.out, {}).lock(jax.process_index()):
+            return _run_locked(args)
+    except (ValueError, OSError) as err:
+        print(f"wedgejax analyze: error: {err}", file=sys.stderr)
+        return 2
 
+
+def _run_locked(args: argparse.Namespace) -> int:
+    """:func:`run` while this process holds the output folder's write lock."""
+    from ._checkpoint import RunFolder
+    from ._job import run_analysis
+    from ._options import AnalysisOptions
+
+    try:
         sizes = {name: K_ROBOT_DEFAULTS[name] if args.robots != 2
                  and isinstance(getattr(args, name), _Default) else int(getattr(args, name))
                  for name in K_ROBOT_DEFAULTS}
@@ -140,8 +157,6 @@ def run(args: argparse.Namespace) -> int:
         summary = run_.summary
         drawn = all(os.path.isfile(os.path.join(args.out, m)) for m in summary.get("maps", ["-"]))
         if run_.slices and not args.no_maps and not drawn:
-            from ._checkpoint import RunFolder
-
             t0 = time.perf_counter()
             summary["maps"] = _maps(args.out, run_, args.circles)
             summary["timings"]["maps"] = round(time.perf_counter() - t0, 3)

@@ -173,8 +173,9 @@ def _slices(resolution: int, n: int, k: int, node_slice: bool
 
 
 def slice_axes(k: int, n: int) -> _sampling.SliceAxes | None:
-    """The axes of a run's slices for k ≠ 2 robots (A and B vary), None for two."""
-    return None if k == 2 else _sampling.SliceAxes((0, 1), _sampling.slice_configs(k, n)[2])
+    """The axes of a run's slices for k > 2 robots (A and B vary); None for two robots, and for
+    one (a run of one robot has no slices)."""
+    return None if k <= 2 else _sampling.SliceAxes((0, 1), _sampling.slice_configs(k, n)[2])
 
 
 def _groups(resolution: int, pairs: int, targeted: int, n: int, node_slice: bool, key,
@@ -261,8 +262,13 @@ def _measure_groups(folder: RunFolder, groups: list[_Group], options: AnalysisOp
     for g, group in enumerate(groups):
         opts = options.replace(perturb=group.perturb, restricted=group.restricted)
         num_seg = max(1, math.ceil(group.num / segment))
+        assigned = [j for j in range(num_seg) if (offset + j) % count == pid]
+        bad = folder.verify(group.name, assigned)
+        if bad:
+            stages.line(f"{group.name}: {len(bad)} segment{'s' * (len(bad) != 1)} without a "
+                        f"matching checksum (first: {bad[0]}) removed, to be measured again")
         done = folder.done(group.name)
-        mine = [j for j in range(num_seg) if (offset + j) % count == pid and j not in done]
+        mine = [j for j in assigned if j not in done]
         offset += num_seg
         size = sum(min(group.num, (j + 1) * segment) - j * segment for j in mine)
         t0 = time.perf_counter()
@@ -377,21 +383,33 @@ def run_analysis(out: str | os.PathLike, resolution: int = 256, pairs: int = 10*
 
     Raises:
         ValueError: bad sizes, options or output folder (the message says which).
+        FolderLocked: another process is writing ``out`` (a ValueError naming it).
         OSError: the output folder cannot be written.
     """
     _check_sizes(resolution, pairs, targeted, seed, n_circles, n_robots)
     options = (options or AnalysisOptions(adaptive=True)).replace(n_circles=n_circles,
                                                                   n_robots=n_robots, **changes)
-    n, k, segment = options.n_circles, options.n_robots, options.chunk_size * int(segment_chunks)
+    segment = options.chunk_size * int(segment_chunks)
     job = dict(resolution=int(resolution), pairs=int(pairs), seed=int(seed),
                targeted=int(targeted), node_slice=bool(node_slice), segment_pairs=segment)
     folder = RunFolder(out, _manifest(options, paths_fn, **job))
+    with folder.lock(jax.process_index()):
+        return _run_locked(folder, options, job, paths_fn, restart, progress, int(resolution),
+                           int(pairs), int(targeted), int(seed), node_slice, segment)
+
+
+def _run_locked(folder: RunFolder, options: AnalysisOptions, job: dict[str, Any], paths_fn,
+                restart: bool, progress: bool, resolution: int, pairs: int, targeted: int,
+                seed: int, node_slice: bool, segment: int) -> AnalysisRun:
+    """:func:`run_analysis` while this process holds the folder's write lock."""
+    n, k = options.n_circles, options.n_robots
     state, pid = _open(folder, restart), jax.process_index()
     paths_fn = default_paths_fn(options.num_samples, n, k) if paths_fn is None else paths_fn
-    k_samples, k_dirs = jax.random.split(jax.random.PRNGKey(int(seed)))
-    groups, slices = _groups(int(resolution), int(pairs), int(targeted), n, node_slice,
-                             k_samples, segment, k)
+    k_samples, k_dirs = jax.random.split(jax.random.PRNGKey(seed))
+    groups, slices = _groups(resolution, pairs, targeted, n, node_slice, k_samples, segment, k)
     stages = _progress.Stages(len(groups) + 1, progress and pid == 0 and state != "done")
+    if state == "resume":
+        stages.line(_resume_line(folder, groups, segment))
     t0 = time.perf_counter()
     timings = {} if state == "done" else _measure_groups(folder, groups, options, k_dirs,
                                                          paths_fn, segment, stages)
@@ -401,6 +419,19 @@ def run_analysis(out: str | os.PathLike, resolution: int = 256, pairs: int = 10*
         return AnalysisRun(None, {}, state)
     return _conclude(folder, groups, slices, options, job, k_dirs, paths_fn, state, timings,
                      stages, t0)
+
+
+def _resume_line(folder: RunFolder, groups: list[_Group], segment: int) -> str:
+    """What a resumed run finds in its folder: segments and pairs done and to go."""
+    total = done = pairs_done = 0
+    for group in groups:
+        num_seg = max(1, math.ceil(group.num / segment))
+        finished = folder.done(group.name) & set(range(num_seg))
+        total, done = total + num_seg, done + len(finished)
+        pairs_done += sum(min(group.num, (j + 1) * segment) - j * segment for j in finished)
+    everything = sum(g.num for g in groups)
+    return (f"resuming {folder.out}: {done:,} of {total:,} segments done ({pairs_done:,} of "
+            f"{everything:,} pairs), {total - done:,} to measure")
 
 
 def _conclude(folder: RunFolder, groups: list[_Group], slices: Mapping[str, tuple[str, int]],

@@ -83,7 +83,7 @@ def _use_compilation_cache() -> None:
         return
     import jax
 
-    if jax.config.jax_compilation_cache_dir:       # set by the caller (a test session, say)
+    if getattr(jax.config, "jax_compilation_cache_dir", None):   # set by the caller (tests)
         return
     jax.config.update("jax_compilation_cache_dir", folder)
     jax.config.update("jax_persistent_cache_min_compile_time_secs", 0.0)

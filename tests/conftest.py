@@ -5,7 +5,8 @@
   between array dtypes in the library is an error in the tests, as in equinox's suite.
 - A persistent compilation cache (``.pytest_cache/jax``; ``WEDGEJAX_TEST_CACHE=0`` turns it off,
   ``WEDGEJAX_TEST_CACHE=DIR`` moves it) lets a second run of the suite reuse the first run's
-  compiled kernels; child Python processes share it (the ``subprocess_env`` fixture).
+  compiled kernels; child Python processes share it (the ``subprocess_env`` fixture). The
+  command line's cache in the user's cache folder is turned off (``WEDGEJAX_CACHE=0``).
 - jaxtyping checks the array shapes and dtypes of the annotated functions of the core, k-robot
   and analyzer modules at run time (beartype, :data:`TYPECHECKED`); ``WEDGEJAX_TYPECHECK=0``
   turns it off.
@@ -52,6 +53,9 @@ if os.environ.get("WEDGEJAX_X64", "0") == "1":
     jax.config.update("jax_enable_x64", True)
 
 jax.config.update("jax_numpy_dtype_promotion", "strict")
+
+# The command line's own cache in the user's cache folder is never written by the tests.
+os.environ["WEDGEJAX_CACHE"] = "0"
 
 _CACHE = os.environ.get("WEDGEJAX_TEST_CACHE", "1")
 if _CACHE != "0":

@@ -177,7 +177,8 @@ def test_compilation_cache_folder_follows_the_environment(monkeypatch, tmp_path)
 
 @pytest.mark.slow
 def test_plan_fills_the_cache_and_prints_the_same_from_it(tmp_path, subprocess_env) -> None:
-    env = {k: v for k, v in subprocess_env.items() if not k.startswith("JAX_")}
+    env = {k: v for k, v in subprocess_env.items()
+           if not k.startswith("JAX_") and k != "WEDGEJAX_CACHE"}
     cmd = [sys.executable, "-m", "wedgejax", "plan", *GOOD]
     runs = [subprocess.run(cmd, env={**env, "WEDGEJAX_CACHE_DIR": str(tmp_path / "c")},
                            capture_output=True, text=True, check=True) for _ in range(2)]

@@ -71,14 +71,14 @@ def _is_package(name: str) -> bool:
 def test_import_loads_neither_matplotlib_nor_the_figures():
     """``import wedgejax`` loads no rendering; ``wedgejax.render`` and its names load no
     matplotlib and not the analyzer's maps."""
-    code = ("import sys, wedgejax; print('matplotlib' in sys.modules, "
+    code = ("import sys, wedgejax; print('jax' in sys.modules, 'matplotlib' in sys.modules, "
             "any(m.startswith('wedgejax.render') for m in sys.modules)); "
             "import wedgejax.krobots, wedgejax.render; "
             "from wedgejax.render import EXTRA_FIGURES, animate_plan, animate_plan_k; "
             "print('matplotlib' in sys.modules, 'wedgejax.render.maps' in sys.modules)")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                          check=True, cwd=PACKAGE.parent)
-    assert out.stdout.split() == ["False", "False", "False", "False"]
+    assert out.stdout.split() == ["False", "False", "False", "False", "False"]
 
 
 def test_rendering_names_load_on_first_use():
@@ -131,14 +131,33 @@ def test_exports_agree_with_the_modules():
     assert len(wedgejax.__all__) == len(set(wedgejax.__all__))
     for name in wedgejax.__all__:
         assert getattr(wedgejax, name) is not None, name
-    tree = _modules()["wedgejax"]
-    for node in tree.body:
-        if isinstance(node, ast.ImportFrom) and node.level == 1 and node.module:
-            module = importlib.import_module(f"wedgejax.{node.module}")
-            exported = set(getattr(module, "__all__", ()))
-            for alias in node.names:
-                assert alias.name in exported, f"{alias.name} not in {node.module}.__all__"
-                assert alias.name in wedgejax.__all__, f"{alias.name} not in wedgejax.__all__"
+    for package in (wedgejax, wedgejax.analysis):
+        tree = _modules()[package.__name__]
+        (checked,) = [n for n in tree.body if isinstance(n, ast.If)
+                      and ast.unparse(n.test) == "TYPE_CHECKING"]
+        seen = set()
+        for node in ast.walk(checked):
+            if isinstance(node, ast.ImportFrom) and node.level == 1 and node.module:
+                where = f"{package.__name__}.{node.module}"
+                exported = set(getattr(importlib.import_module(where), "__all__", ()))
+                for alias in node.names:
+                    assert alias.name in exported, f"{alias.name} not in {where}.__all__"
+                    assert alias.name in package.__all__, f"{alias.name} not in __all__"
+                    assert package._LAZY[alias.name] == where, alias.name
+                    seen.add(alias.name)
+        assert set(package._LAZY) <= seen | {"krobots"}, set(package._LAZY) - seen
+
+
+def test_version_and_help_load_no_jax():
+    code = ("import sys, contextlib, io\n"
+            "import wedgejax._cli as cli\n"
+            "for argv in (['--version'], ['--help'], ['analyze', '--help']):\n"
+            "    with contextlib.suppress(SystemExit), contextlib.redirect_stdout(io.StringIO()):\n"
+            "        cli.main(argv)\n"
+            "print('jax' in sys.modules, 'matplotlib' in sys.modules, 'numpy' in sys.modules)\n")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         check=True, cwd=PACKAGE.parent)
+    assert out.stdout.split() == ["False", "False", "True"], out.stdout + out.stderr
 
 
 def test_version_comes_from_the_package_metadata():

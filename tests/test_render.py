@@ -558,3 +558,32 @@ def test_proof_picture_explains_itself_and_nothing_overlaps(maps):
     top = max(b.y1 for b in boxes)
     for ax in (a0, a1, a2):                                 # legends above every caption
         assert _text_box(fig, ax.get_legend()).y0 > top
+
+
+def test_progress_off_a_terminal_is_one_plain_line_per_figure(tmp_path, capsys) -> None:
+    render_figures(tmp_path, only=[17, 7], dpi=20, progress=True)
+    err = capsys.readouterr().err
+    assert "\r" not in err and "\x1b" not in err, repr(err)
+    assert err.splitlines() == ["figures: 1 of 2: fig17_teardrop.png",
+                                "figures: 2 of 2: fig07_cross_segments.png"], err
+
+
+def test_progress_on_a_terminal_is_a_bar() -> None:
+    import io
+
+    from wedgejax._progress import Steps
+
+    class Terminal(io.StringIO):
+        def isatty(self) -> bool:
+            return True
+
+    stream = Terminal()
+    with Steps(2, "figures", stream=stream) as steps:
+        for name in ("a.png", "b.png"):
+            steps.start(name)
+            steps.update(name)
+    assert "\r" in stream.getvalue() and "2/2" in stream.getvalue()
+    quiet = io.StringIO()
+    with Steps(2, "figures", enabled=False, stream=quiet) as steps:
+        steps.update("a.png")
+    assert quiet.getvalue() == ""

@@ -14,76 +14,154 @@ imports.
 """
 
 from importlib import metadata as _metadata
+from typing import TYPE_CHECKING
 
-from . import krobots
-from ._allocator import keep_buffers_in_heap
-from ._differentiable import COSTS, path_cost, plan_length, time_at_unit_speed, travelled_length
-from ._explain import DOMAIN_NAMES, explain
-from ._geometry import is_regular, lift, path_clearance
-from ._homology import betti_numbers, topological_complexity
-from ._network import CROSS, DIAGONAL, NODE, ROUTES, Network, Route, network, route_moves, routes
-from ._optimal import discretization_bound, optimal_length, optimal_path
-from ._planner import (
-    FINAL,
-    FIRST,
-    MAIN,
-    PRELIMINARY,
-    STEP_NAMES,
-    THIRD,
-    Plan,
-    default_chunk,
-    default_route,
-    domain,
-    is_node_point,
-    path_at,
-    plan,
-    plan_paths,
-    plan_paths_chunked,
-    sample,
-)
-from ._refine import Refined, refine
-from ._retract import homotopy, retract
-from ._space import (
-    Config,
-    collides,
-    config_distance,
-    gamma_distance,
-    linear_min_separation,
-    separation,
-    status,
-    validate,
-    vertex_distance,
-)
-from ._status import Status
-from .analysis import (
-    AnalysisResult,
-    Directions,
-    analyze_pairs,
-    jump,
-    make_directions,
-    random_pairs,
-    run_analysis,
-    scaling,
-    slice_grid,
-    summarize,
-    targeted_pairs,
-)
+from ._lazy import attach
+
+if TYPE_CHECKING:  # the names as type checkers and the docs see them; imported lazily below
+    from . import krobots
+    from ._allocator import keep_buffers_in_heap
+    from ._differentiable import COSTS, path_cost, plan_length, time_at_unit_speed, travelled_length
+    from ._explain import DOMAIN_NAMES, explain
+    from ._geometry import is_regular, lift, path_clearance
+    from ._homology import betti_numbers, topological_complexity
+    from ._network import (
+        CROSS,
+        DIAGONAL,
+        NODE,
+        ROUTES,
+        Network,
+        Route,
+        network,
+        route_moves,
+        routes,
+    )
+    from ._optimal import discretization_bound, optimal_length, optimal_path
+    from ._planner import (
+        FINAL,
+        FIRST,
+        MAIN,
+        PRELIMINARY,
+        STEP_NAMES,
+        THIRD,
+        Plan,
+        default_chunk,
+        default_route,
+        domain,
+        is_node_point,
+        path_at,
+        plan,
+        plan_paths,
+        plan_paths_chunked,
+        sample,
+    )
+    from ._refine import Refined, refine
+    from ._retract import homotopy, retract
+    from ._space import (
+        Config,
+        collides,
+        config_distance,
+        gamma_distance,
+        linear_min_separation,
+        separation,
+        status,
+        validate,
+        vertex_distance,
+    )
+    from ._status import Status
+    from .analysis import (
+        AnalysisResult,
+        Directions,
+        analyze_pairs,
+        jump,
+        make_directions,
+        random_pairs,
+        run_analysis,
+        scaling,
+        slice_grid,
+        summarize,
+        targeted_pairs,
+    )
+    from .render import FIGURES, render_figures
 
 try:  # the version is set once, in pyproject.toml, and read from the installed metadata
     __version__: str = _metadata.version("wedgejax")
 except _metadata.PackageNotFoundError:  # a source tree that was never installed
     __version__ = "0+unknown"
 
-_LAZY = {"FIGURES": "wedgejax.render", "render_figures": "wedgejax.render"}
+_LAZY: dict[str, str] = {
+    "krobots": "wedgejax.krobots",
+    "keep_buffers_in_heap": "wedgejax._allocator",
+    "COSTS": "wedgejax._differentiable",
+    "path_cost": "wedgejax._differentiable",
+    "plan_length": "wedgejax._differentiable",
+    "time_at_unit_speed": "wedgejax._differentiable",
+    "travelled_length": "wedgejax._differentiable",
+    "DOMAIN_NAMES": "wedgejax._explain",
+    "explain": "wedgejax._explain",
+    "is_regular": "wedgejax._geometry",
+    "lift": "wedgejax._geometry",
+    "path_clearance": "wedgejax._geometry",
+    "betti_numbers": "wedgejax._homology",
+    "topological_complexity": "wedgejax._homology",
+    "CROSS": "wedgejax._network",
+    "DIAGONAL": "wedgejax._network",
+    "NODE": "wedgejax._network",
+    "ROUTES": "wedgejax._network",
+    "Network": "wedgejax._network",
+    "Route": "wedgejax._network",
+    "network": "wedgejax._network",
+    "route_moves": "wedgejax._network",
+    "routes": "wedgejax._network",
+    "discretization_bound": "wedgejax._optimal",
+    "optimal_length": "wedgejax._optimal",
+    "optimal_path": "wedgejax._optimal",
+    "FINAL": "wedgejax._planner",
+    "FIRST": "wedgejax._planner",
+    "MAIN": "wedgejax._planner",
+    "PRELIMINARY": "wedgejax._planner",
+    "STEP_NAMES": "wedgejax._planner",
+    "THIRD": "wedgejax._planner",
+    "Plan": "wedgejax._planner",
+    "default_chunk": "wedgejax._planner",
+    "default_route": "wedgejax._planner",
+    "domain": "wedgejax._planner",
+    "is_node_point": "wedgejax._planner",
+    "path_at": "wedgejax._planner",
+    "plan": "wedgejax._planner",
+    "plan_paths": "wedgejax._planner",
+    "plan_paths_chunked": "wedgejax._planner",
+    "sample": "wedgejax._planner",
+    "Refined": "wedgejax._refine",
+    "refine": "wedgejax._refine",
+    "homotopy": "wedgejax._retract",
+    "retract": "wedgejax._retract",
+    "Config": "wedgejax._space",
+    "collides": "wedgejax._space",
+    "config_distance": "wedgejax._space",
+    "gamma_distance": "wedgejax._space",
+    "linear_min_separation": "wedgejax._space",
+    "separation": "wedgejax._space",
+    "status": "wedgejax._space",
+    "validate": "wedgejax._space",
+    "vertex_distance": "wedgejax._space",
+    "Status": "wedgejax._status",
+    "AnalysisResult": "wedgejax.analysis",
+    "Directions": "wedgejax.analysis",
+    "analyze_pairs": "wedgejax.analysis",
+    "jump": "wedgejax.analysis",
+    "make_directions": "wedgejax.analysis",
+    "random_pairs": "wedgejax.analysis",
+    "run_analysis": "wedgejax.analysis",
+    "scaling": "wedgejax.analysis",
+    "slice_grid": "wedgejax.analysis",
+    "summarize": "wedgejax.analysis",
+    "targeted_pairs": "wedgejax.analysis",
+    "FIGURES": "wedgejax.render",
+    "render_figures": "wedgejax.render",
+}
+"""Each public name and the module that defines it, imported on first use."""
 
-
-def __getattr__(name: str):
-    """Names of the rendering package, imported on first use (``import wedgejax`` stays light)."""
-    if name in _LAZY:
-        import importlib
-
-        return getattr(importlib.import_module(_LAZY[name]), name)
-    raise AttributeError(f"module 'wedgejax' has no attribute {name!r}")
 
 __all__ = [
     "krobots", "keep_buffers_in_heap",
@@ -102,3 +180,5 @@ __all__ = [
     "Plan", "plan", "sample", "path_at", "plan_paths", "domain", "is_node_point",
     "default_route", "PRELIMINARY", "FIRST", "MAIN", "THIRD", "FINAL", "STEP_NAMES",
 ]
+
+__getattr__, __dir__ = attach(__name__, _LAZY, __all__)

@@ -1,4 +1,5 @@
-"""Progress of a job of several stages: one bar per stage, or plain log lines off a terminal.
+"""Progress of a job of several stages: one bar per stage, or plain log lines off a terminal;
+and of a list of steps (:class:`Steps`): a bar on a terminal, one plain line per step elsewhere.
 
 Each stage is titled "stage k of N: name". The bar starts after the stage's first update, so the
 time spent compiling before it does not enter its rate or ETA; a terminal gets a tqdm bar, any
@@ -11,7 +12,7 @@ import sys
 import time
 from typing import IO, Any
 
-__all__ = ["Stages"]
+__all__ = ["Stages", "Steps"]
 
 
 class _Stage:
@@ -77,3 +78,50 @@ class Stages:
         """Start the next stage, of ``total`` pairs; use as a context manager."""
         self.k += 1
         return _Stage(self, self.k, name, total)
+
+
+class Steps:
+    """Progress over ``total`` named steps: a tqdm bar on a terminal, one plain line per step
+    (``desc: k of N: label``) on any other stream, nothing when not ``enabled``.
+
+    Args:
+        total: the number N of steps.
+        desc: what the steps are (``"figures"``).
+        enabled: False shows nothing.
+        stream: where to write (default stderr).
+    """
+
+    def __init__(self, total: int, desc: str, enabled: bool = True,
+                 stream: IO[str] | None = None):
+        self.total, self.desc, self.enabled, self.done = int(total), desc, bool(enabled), 0
+        self.stream = sys.stderr if stream is None else stream
+        self.tty = self.enabled and bool(getattr(self.stream, "isatty", lambda: False)())
+        self.bar: Any = None
+        if self.tty:
+            from tqdm.auto import tqdm
+
+            self.bar = tqdm(total=self.total, desc=desc, file=self.stream, leave=True)
+
+    def start(self, label: str) -> None:
+        """Say which step runs now (on a terminal, beside the bar)."""
+        if self.bar is not None:
+            self.bar.set_postfix_str(label)
+
+    def update(self, label: str) -> None:
+        """Count step ``label`` done."""
+        self.done += 1
+        if self.bar is not None:
+            self.bar.update()
+        elif self.enabled:
+            print(f"{self.desc}: {self.done} of {self.total}: {label}", file=self.stream,
+                  flush=True)
+
+    def close(self) -> None:
+        if self.bar is not None:
+            self.bar.close()
+
+    def __enter__(self) -> Steps:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()

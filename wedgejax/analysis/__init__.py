@@ -51,34 +51,39 @@ measurement), ``_result`` (:class:`AnalysisResult`, :func:`summarize`), ``_measu
 here draws: the maps are :mod:`wedgejax.render.maps`'s.
 """
 
-from ._directions import Directions, make_directions, twins
-from ._job import SCALING_PAIRS, AnalysisRun, run_analysis, scaling, scaling_pairs
-from ._kernel import judge
-from ._measure import PathsFn, analyze_pairs, default_paths_fn, jump
-from ._options import (
-    AXIS_CIRCLES,
-    CHUNK_SIZE,
-    CROSS_CENTER,
-    DELTAS,
-    GENERIC,
-    JPOINT,
-    KAPPA,
-    NUM_SAMPLES,
-    AnalysisOptions,
-)
-from ._result import AnalysisResult, Tally, summarize
-from ._sampling import (
-    CROSS_RANGE,
-    GENERIC_GOAL,
-    NODE_GOAL,
-    STEEP_RANGE,
-    TARGETS,
-    SliceAxes,
-    random_pairs,
-    slice_configs,
-    slice_grid,
-    targeted_pairs,
-)
+from typing import TYPE_CHECKING
+
+from .._lazy import attach
+
+if TYPE_CHECKING:  # the names as type checkers and the docs see them (imported lazily)
+    from ._directions import Directions, make_directions, twins
+    from ._job import SCALING_PAIRS, AnalysisRun, run_analysis, scaling, scaling_pairs
+    from ._kernel import judge
+    from ._measure import PathsFn, analyze_pairs, default_paths_fn, jump
+    from ._options import (
+        AXIS_CIRCLES,
+        CHUNK_SIZE,
+        CROSS_CENTER,
+        DELTAS,
+        GENERIC,
+        JPOINT,
+        KAPPA,
+        NUM_SAMPLES,
+        AnalysisOptions,
+    )
+    from ._result import AnalysisResult, Tally, summarize
+    from ._sampling import (
+        CROSS_RANGE,
+        GENERIC_GOAL,
+        NODE_GOAL,
+        STEEP_RANGE,
+        TARGETS,
+        SliceAxes,
+        random_pairs,
+        slice_configs,
+        slice_grid,
+        targeted_pairs,
+    )
 
 __all__ = [
     "AnalysisOptions", "AnalysisResult", "AnalysisRun", "Directions", "PathsFn", "Tally",
@@ -89,3 +94,42 @@ __all__ = [
     "CROSS_CENTER", "SCALING_PAIRS", "TARGETS", "GENERIC_GOAL", "NODE_GOAL", "STEEP_RANGE",
     "CROSS_RANGE",
 ]
+
+_LAZY: dict[str, str] = {
+    "Directions": "wedgejax.analysis._directions",
+    "make_directions": "wedgejax.analysis._directions",
+    "twins": "wedgejax.analysis._directions",
+    "SCALING_PAIRS": "wedgejax.analysis._job",
+    "AnalysisRun": "wedgejax.analysis._job",
+    "run_analysis": "wedgejax.analysis._job",
+    "scaling": "wedgejax.analysis._job",
+    "scaling_pairs": "wedgejax.analysis._job",
+    "judge": "wedgejax.analysis._kernel",
+    "PathsFn": "wedgejax.analysis._measure",
+    "analyze_pairs": "wedgejax.analysis._measure",
+    "default_paths_fn": "wedgejax.analysis._measure",
+    "jump": "wedgejax.analysis._measure",
+    "AXIS_CIRCLES": "wedgejax.analysis._options",
+    "CHUNK_SIZE": "wedgejax.analysis._options",
+    "CROSS_CENTER": "wedgejax.analysis._options",
+    "DELTAS": "wedgejax.analysis._options",
+    "GENERIC": "wedgejax.analysis._options",
+    "JPOINT": "wedgejax.analysis._options",
+    "KAPPA": "wedgejax.analysis._options",
+    "NUM_SAMPLES": "wedgejax.analysis._options",
+    "AnalysisOptions": "wedgejax.analysis._options",
+    "AnalysisResult": "wedgejax.analysis._result",
+    "Tally": "wedgejax.analysis._result",
+    "summarize": "wedgejax.analysis._result",
+    "CROSS_RANGE": "wedgejax.analysis._sampling",
+    "GENERIC_GOAL": "wedgejax.analysis._sampling",
+    "NODE_GOAL": "wedgejax.analysis._sampling",
+    "STEEP_RANGE": "wedgejax.analysis._sampling",
+    "TARGETS": "wedgejax.analysis._sampling",
+    "SliceAxes": "wedgejax.analysis._sampling",
+    "random_pairs": "wedgejax.analysis._sampling",
+    "slice_configs": "wedgejax.analysis._sampling",
+    "slice_grid": "wedgejax.analysis._sampling",
+    "targeted_pairs": "wedgejax.analysis._sampling",
+}
+__getattr__, __dir__ = attach(__name__, _LAZY, __all__)

@@ -198,27 +198,27 @@ def _extra_lines(extras: dict[str, str], fmt: str) -> list[str]:
     return lines
 
 
-def _draw_all(out: Path, specs, fmt: str, dpi: int, gif: bool, extras: bool, bar):
+def _draw_all(out: Path, specs, fmt: str, dpi: int, gif: bool, extras: bool, steps):
     """Draw the paper's figures ``specs``, ``plan.gif`` and the figures of k robots, as asked,
-    updating the progress bar; return (paths written, notes by number, notes by stem)."""
+    reporting each to ``steps``; return (paths written, notes by number, notes by stem)."""
     written, notes, extra_notes = [], {}, {}
     for spec in specs:
-        bar.set_postfix_str(spec.stem)
+        steps.start(spec.stem)
         path = out / f"{spec.stem}.{fmt}"
         notes[spec.number] = render_figure(spec, path, fmt, dpi)
         written.append(path)
-        bar.update()
+        steps.update(path.name)
     if gif:
         from ._animate import animate_plan
 
-        bar.set_postfix_str(GIF_NAME)
+        steps.start(GIF_NAME)
         written.append(animate_plan(out / GIF_NAME))
-        bar.update()
+        steps.update(GIF_NAME)
     for extra in EXTRA_FIGURES if extras else ():
-        bar.set_postfix_str(extra.stem)
+        steps.start(extra.stem)
         path, extra_notes[extra.stem] = render_extra(extra, out, fmt, dpi)
         written.append(path)
-        bar.update()
+        steps.update(path.name)
     return written, notes, extra_notes
 
 
@@ -236,7 +236,7 @@ def render_figures(out: str | os.PathLike, only: Iterable[int] | None = None, fm
         only: figure numbers to draw (default all 41).
         fmt: ``"png"``, ``"pdf"`` or ``"svg"``.
         dpi: resolution of raster output.
-        progress: show a tqdm progress bar.
+        progress: show progress: a bar on a terminal, one line per figure otherwise.
         gif: also write ``plan.gif``, the animation of the sample plan (default: when drawing
             all figures).
         index: also write ``README.md``, the index page (default: when drawing all figures).
@@ -251,7 +251,7 @@ def render_figures(out: str | os.PathLike, only: Iterable[int] | None = None, fm
         ValueError: ``fmt`` is not one of :data:`FORMATS`, or a number of ``only`` is not a
             figure of the paper (1 … 41).
     """
-    from tqdm.auto import tqdm
+    from .._progress import Steps
 
     if fmt not in FORMATS:
         raise ValueError(f"format must be one of {FORMATS}, got {fmt!r}")
@@ -262,8 +262,8 @@ def render_figures(out: str | os.PathLike, only: Iterable[int] | None = None, fm
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     todo = len(specs) + int(gif) + len(EXTRA_FIGURES) * int(extras)
-    with tqdm(total=todo, desc="figures", unit="fig", disable=not progress) as bar:
-        written, notes, extra_notes = _draw_all(out, specs, fmt, dpi, gif, extras, bar)
+    with Steps(todo, "figures", enabled=progress) as steps:
+        written, notes, extra_notes = _draw_all(out, specs, fmt, dpi, gif, extras, steps)
     if index:
         given = {k: None if v is None or v == everything else v for k, v in flags.items()}
         command = figures_command(out, None if everything else [s.number for s in specs], fmt,

@@ -112,3 +112,40 @@ def test_one_robot_runs_and_says_so(capsys, tmp_path) -> None:
     assert code == 0, out
     assert "one robot: nothing to collide with" in out and "precision 1.0000, recall 1.0000" in out
     assert (tmp_path / "summary.json").is_file()
+
+
+INTERRUPT_AT = (0.3, 0.8, 1.5, 2.5, 3.5, 5.0, 7.0, 9.0, 12.0, 15.0)
+"""Seconds after the start of ``wedgejax analyze`` at which a test sends SIGINT: while Python
+and JAX load, while kernels compile, while pairs are measured and segments written."""
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("delay", INTERRUPT_AT)
+def test_ctrl_c_exits_130_with_one_line_and_a_resumable_folder(tmp_path, subprocess_env,
+                                                               delay) -> None:
+    import signal
+
+    from wedgejax.analysis import _checkpoint
+
+    out = tmp_path / "run"
+    child = subprocess.Popen(
+        [sys.executable, "-m", "wedgejax", "analyze", "--out", str(out), "--resolution", "64",
+         "--pairs", "400000"], env=subprocess_env, stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE, text=True,
+        # a child of a non-interactive shell may start with SIGINT ignored: as in a terminal
+        preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
+    time.sleep(delay)
+    assert child.poll() is None, "the run ended before the interrupt"
+    child.send_signal(signal.SIGINT)
+    stdout, stderr = child.communicate(timeout=120)
+    assert child.returncode == 130, (child.returncode, stderr[-2000:])
+    lines = [ln for ln in stderr.splitlines() if not ln.startswith("WARNING: Location")]
+    assert lines[-1] == ("wedgejax analyze: interrupted; run the same command again to resume "
+                         "(finished segments are kept)"), lines[-3:]
+    assert "Traceback" not in stderr and "Exception ignored" not in stderr, stderr[-2000:]
+    if (out / "chunks").is_dir():
+        assert not list(out.rglob("*.tmp")), "a temporary file was left behind"
+        folder = _checkpoint.RunFolder(out, {})
+        for group in (out / "chunks").iterdir():
+            done = folder.done(group.name)
+            assert folder.verify(group.name, done) == [], group.name

@@ -8,9 +8,11 @@ import os
 import re
 import sys
 from pathlib import Path
-from typing import Any, cast
+from typing import Any, NoReturn, cast
 
-__all__ = ["main", "build_parser"]
+from . import _interrupt
+
+__all__ = ["main", "entry", "build_parser"]
 
 DESCRIPTION = """\
 Collision-free motion planning for robots on a wedge of circles.
@@ -290,12 +292,16 @@ def main(argv: list[str] | None = None) -> int:
         args = parser.parse_args(argv)
         command = f"wedgejax {args.command}"
         _use_compilation_cache()
-        return args.func(args)
+        code = args.func(args)
+        _interrupt.check()                      # a Ctrl-C swallowed on the way still counts
+        return code
     except UsageError as err:
         print(f"{command}: error: {err}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
-        print(f"{command}: interrupted", file=sys.stderr)
+        resume = ("; run the same command again to resume (finished segments are kept)"
+                  if command == "wedgejax analyze" else "")
+        print(f"{command}: interrupted{resume}", file=sys.stderr)
         return 130
     except (ValueError, TypeError, OSError, ArithmeticError, MemoryError) as err:
         if os.environ.get("WEDGEJAX_TRACEBACK") == "1":
@@ -305,5 +311,19 @@ def main(argv: list[str] | None = None) -> int:
         return 2
 
 
+def entry() -> NoReturn:
+    """The ``wedgejax`` console script: :func:`main` with Ctrl-C recorded
+    (:mod:`wedgejax._interrupt`); after an interrupt the process ends at once with status 130
+    (``os._exit``, once the output is flushed), since a normal interpreter shutdown can crash
+    while XLA's threads are still at work."""
+    _interrupt.install()
+    code = main()
+    if code == 130:
+        sys.stdout.flush()
+        sys.stderr.flush()
+        os._exit(130)
+    sys.exit(code)
+
+
 if __name__ == "__main__":
-    sys.exit(main())
+    entry()

@@ -12,6 +12,8 @@ import sys
 import time
 from typing import IO, Any
 
+from ._interrupt import check as _check_interrupt
+
 __all__ = ["Stages", "Steps"]
 
 
@@ -27,6 +29,7 @@ class _Stage:
 
     def update(self, n: int) -> None:
         """Count ``n`` more pairs done."""
+        _check_interrupt()
         self.done += int(n)
         if self.stages.tty:
             if self.bar is None:
@@ -71,6 +74,7 @@ class Stages:
 
     def line(self, text: str) -> None:
         """Write one line (when enabled)."""
+        _check_interrupt()
         if self.enabled:
             print(text, file=self.stream, flush=True)
 
@@ -109,6 +113,7 @@ class Steps:
 
     def update(self, label: str) -> None:
         """Count step ``label`` done."""
+        _check_interrupt()
         self.done += 1
         if self.bar is not None:
             self.bar.update()

@@ -34,6 +34,7 @@ from typing import Any
 
 import numpy as np
 
+from .._interrupt import check as check_interrupt
 from .._space import Config
 from ._result import AnalysisResult
 
@@ -260,6 +261,7 @@ class RunFolder:
 
     def write(self, group: str, j: int, result: AnalysisResult) -> None:
         """Write segment ``j`` of ``group`` atomically, then its checksum."""
+        check_interrupt()
         os.makedirs(self.path(CHUNKS, group), exist_ok=True)
         arrays: dict[str, Any] = {k: np.asarray(v) for k, v in vars(result).items() if k not in
                   ("start", "goal", "deltas")}

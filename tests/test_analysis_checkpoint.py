@@ -71,7 +71,7 @@ def test_resume_after_a_crash_equals_one_run(tmp_path, monkeypatch, reference, c
     monkeypatch.undo()
     again = crash_after(monkeypatch, 10**6)
     capsys.readouterr()
-    run = run_analysis(tmp_path, **{**SMALL, "progress": True})
+    run = run_analysis(tmp_path, **{**SMALL, "progress": True}, keep_chunks=True)
     assert run.state == "resume"
     total = len(written) + len(again)
     assert re.search(rf"resuming {re.escape(str(tmp_path))}: 5 of {total} segments done "
@@ -90,10 +90,20 @@ def test_resume_after_a_crash_equals_one_run(tmp_path, monkeypatch, reference, c
 def test_finished_run_is_a_no_op(tmp_path, monkeypatch, reference) -> None:
     first = run_analysis(tmp_path, **SMALL)
     assert first.state == "new"
+    # A finished run keeps the segments of its slices only (the maps are drawn from them).
+    assert sorted(p.name for p in (tmp_path / "chunks").iterdir()) == ["slice"]
     crash_after(monkeypatch, 0)                                # any write would fail
     again = run_analysis(tmp_path, **SMALL)
     assert again.state == "done" and again.summary == first.summary
     assert set(again.slices) == {"slice"} and again.slices["slice"][0].size == 144
+    np.testing.assert_array_equal(again.slices["slice"][0].jump, first.slices["slice"][0].jump)
+
+
+@pytest.mark.slow
+def test_keep_chunks_keeps_every_segment(tmp_path) -> None:
+    run = run_analysis(tmp_path, **SMALL, keep_chunks=True)
+    groups = sorted(p.name for p in (tmp_path / "chunks").iterdir())
+    assert groups == sorted(run.summary["groups"]), groups
 
 
 @pytest.mark.slow
@@ -271,3 +281,29 @@ def test_tallies_merge_to_the_summary(measured, cuts) -> None:
     for p in parts[1:]:
         merged = merged.merge(Tally.of(p))
     assert merged.summary() == summarize(AnalysisResult.concatenate(parts)) == summarize(r)
+
+
+def test_bytes_per_pair_are_those_of_a_written_segment(tmp_path) -> None:
+    num, rng = 4096, np.random.default_rng(1)
+    result = AnalysisResult(
+        start=Config(np.zeros((num, 3), np.int32), np.zeros((num, 3), np.float32)),
+        goal=Config(np.zeros((num, 3), np.int32), np.zeros((num, 3), np.float32)),
+        jump=rng.random((num, 2)).astype(np.float32), discontinuous=np.zeros(num, bool),
+        predicted=np.zeros(num, bool), domain=np.zeros(num, np.int32),
+        kind=np.zeros((num, 2), np.int32), valid=np.ones(num, bool),
+        directions=np.zeros((num, 2), np.int32), perturbed=np.zeros((num, 2), bool),
+        restricted=np.zeros(num, bool), measured=np.ones((num, 2), bool))
+    _checkpoint.RunFolder(tmp_path, {}).write("random", 0, result)
+    size = (tmp_path / "chunks" / "random" / "00000000.npz").stat().st_size
+    per_pair = _job.checkpoint_bytes_per_pair(3, 2, 4)
+    assert per_pair == 84 and per_pair * num <= size <= 1.02 * per_pair * num, size / num
+
+
+def test_a_run_that_does_not_fit_the_disk_is_refused_before_it_writes(tmp_path,
+                                                                      monkeypatch) -> None:
+    free = SimpleNamespace(total=10**9, used=10**9 - 10**6, free=10**6)
+    monkeypatch.setattr(_job.shutil, "disk_usage", lambda path: free)
+    with pytest.raises(ValueError, match=r"needs about [0-9.]+ MB of disk for its checkpoints "
+                                         r"\(60,528 pairs to measure\) and 1\.0 MB are free"):
+        run_analysis(tmp_path / "run", **{**SMALL, "pairs": 60_000})
+    assert not (tmp_path / "run" / "manifest.json").exists()

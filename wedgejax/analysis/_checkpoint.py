@@ -225,6 +225,13 @@ class RunFolder:
         finally:
             os.close(fd)                       # closing the descriptor releases the lock
 
+    def prune(self, keep: Iterable[str]) -> None:
+        """Remove the segments of every group but ``keep`` (a finished run needs only those)."""
+        folder = self.path(CHUNKS)
+        for group in os.listdir(folder) if os.path.isdir(folder) else []:
+            if group not in set(keep):
+                shutil.rmtree(os.path.join(folder, group), ignore_errors=True)
+
     def done(self, group: str) -> set[int]:
         """The segments of ``group`` written with their checksum."""
         folder = self.path(CHUNKS, group)

@@ -67,6 +67,9 @@ def configure(sub: argparse._SubParsersAction) -> argparse.ArgumentParser:
     a.add_argument("--restart", action="store_true",
                    help="discard an analysis with other options found in --out")
     a.add_argument("--no-maps", action="store_true", help="write no PNG maps")
+    a.add_argument("--keep-chunks", action="store_true",
+                   help="keep every checkpointed segment of a finished run (by default only "
+                        "the slices' segments stay, which the maps are drawn from)")
     g = a.add_argument_group("several processes (jax.distributed; SLURM and Open MPI are "
                              "detected without these)")
     g.add_argument("--coordinator", default=None, help="HOST:PORT of process 0")
@@ -148,7 +151,7 @@ def _run_locked(args: argparse.Namespace) -> int:
                  for name in K_ROBOT_DEFAULTS}
         run_ = run_analysis(args.out, sizes["resolution"], sizes["pairs"], args.seed,
                             args.circles, n_robots=args.robots, targeted=sizes["targeted"],
-                            restart=args.restart,
+                            restart=args.restart, keep_chunks=args.keep_chunks,
                             options=AnalysisOptions(chunk_size=args.chunk_size,
                                                     adaptive=not args.full),
                             progress=True)

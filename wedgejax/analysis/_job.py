@@ -15,6 +15,7 @@ import dataclasses
 import functools
 import math
 import os
+import shutil
 import time
 from collections.abc import Callable, Mapping, Sequence
 from typing import Any, NamedTuple
@@ -286,18 +287,20 @@ def _measure_groups(folder: RunFolder, groups: list[_Group], options: AnalysisOp
     return timings
 
 
-def _gather(folder: RunFolder, groups: list[_Group], segment: int, slices: Mapping[str, Any]
-            ) -> tuple[dict[str, Tally], dict[str, AnalysisResult]]:
-    """Read every segment back: the tally of each group, the results of the slices."""
+def _gather(folder: RunFolder, groups: list[_Group], segment: int, slices: Mapping[str, Any],
+            tally: bool = True) -> tuple[dict[str, Tally], dict[str, AnalysisResult]]:
+    """Read the segments back: the tally of each group (unless not ``tally``: then only the
+    slices are read), the results of the slices."""
     tallies, kept = {}, {}
-    for group in groups:
+    for group in groups if tally else [g for g in groups if g.name in slices]:
         num_seg = max(1, math.ceil(group.num / segment))
         missing = sorted(set(range(num_seg)) - folder.done(group.name))
         if missing:
             raise RuntimeError(f"segment {missing[0]} of {group.name} is missing in "
                                f"{folder.out}: a process stopped early; run again to resume")
-        tallies[group.name] = functools.reduce(
-            Tally.merge, (Tally.of(folder.read(group.name, j)) for j in range(num_seg)))
+        if tally:
+            tallies[group.name] = functools.reduce(
+                Tally.merge, (Tally.of(folder.read(group.name, j)) for j in range(num_seg)))
         if group.name in slices:
             kept[group.name] = AnalysisResult.concatenate(
                 [folder.read(group.name, j) for j in range(num_seg)])
@@ -352,7 +355,8 @@ def run_analysis(out: str | os.PathLike, resolution: int = 256, pairs: int = 10*
                  seed: int = 0, n_circles: int = 3, *, n_robots: int = 2, targeted: int = 8192,
                  options: AnalysisOptions | None = None, paths_fn: PathsFn | None = None,
                  node_slice: bool = True, restart: bool = False, progress: bool = True,
-                 segment_chunks: int = SEGMENT_CHUNKS, **changes: Any) -> AnalysisRun:
+                 segment_chunks: int = SEGMENT_CHUNKS, keep_chunks: bool = False,
+                 **changes: Any) -> AnalysisRun:
     """The analyzer's main job (``wedgejax analyze``): sample, measure, judge, summarize.
 
     Groups: ``slice`` (P_i over the flat picture of X, P_f = :data:`GENERIC_GOAL`, P_i
@@ -376,6 +380,9 @@ def run_analysis(out: str | os.PathLike, resolution: int = 256, pairs: int = 10*
         restart: discard a run with other options found in ``out``.
         progress: a bar (terminal) or log lines per stage.
         segment_chunks: chunks per checkpointed segment.
+        keep_chunks: keep every segment of a finished run; by default only the slices'
+            segments stay (the maps are drawn from them), the others are removed once
+            ``summary.json`` is written.
         **changes: fields of :class:`AnalysisOptions` to change.
 
     Returns:
@@ -394,8 +401,11 @@ def run_analysis(out: str | os.PathLike, resolution: int = 256, pairs: int = 10*
                targeted=int(targeted), node_slice=bool(node_slice), segment_pairs=segment)
     folder = RunFolder(out, _manifest(options, paths_fn, **job))
     with folder.lock(jax.process_index()):
-        return _run_locked(folder, options, job, paths_fn, restart, progress, int(resolution),
-                           int(pairs), int(targeted), int(seed), node_slice, segment)
+        run = _run_locked(folder, options, job, paths_fn, restart, progress, int(resolution),
+                          int(pairs), int(targeted), int(seed), node_slice, segment)
+        if run.summary is not None and not keep_chunks:
+            folder.prune(keep=set(run.slices))
+        return run
 
 
 def _run_locked(folder: RunFolder, options: AnalysisOptions, job: dict[str, Any], paths_fn,
@@ -403,13 +413,16 @@ def _run_locked(folder: RunFolder, options: AnalysisOptions, job: dict[str, Any]
                 seed: int, node_slice: bool, segment: int) -> AnalysisRun:
     """:func:`run_analysis` while this process holds the folder's write lock."""
     n, k = options.n_circles, options.n_robots
-    state, pid = _open(folder, restart), jax.process_index()
-    paths_fn = default_paths_fn(options.num_samples, n, k) if paths_fn is None else paths_fn
     k_samples, k_dirs = jax.random.split(jax.random.PRNGKey(seed))
     groups, slices = _groups(resolution, pairs, targeted, n, node_slice, k_samples, segment, k)
+    disk = _check_disk(folder, groups, segment, k, len(options.deltas))   # before any write
+    state, pid = _open(folder, restart), jax.process_index()
+    paths_fn = default_paths_fn(options.num_samples, n, k) if paths_fn is None else paths_fn
     stages = _progress.Stages(len(groups) + 1, progress and pid == 0 and state != "done")
     if state == "resume":
         stages.line(_resume_line(folder, groups, segment))
+    if state != "done":
+        stages.line(disk)
     t0 = time.perf_counter()
     timings = {} if state == "done" else _measure_groups(folder, groups, options, k_dirs,
                                                          paths_fn, segment, stages)
@@ -419,6 +432,43 @@ def _run_locked(folder: RunFolder, options: AnalysisOptions, job: dict[str, Any]
         return AnalysisRun(None, {}, state)
     return _conclude(folder, groups, slices, options, job, k_dirs, paths_fn, state, timings,
                      stages, t0)
+
+
+def checkpoint_bytes_per_pair(n_robots: int, num_deltas: int, float_bytes: int) -> int:
+    """Bytes of one pair in a checkpointed segment: its two endpoints (k circles and angles
+    each), J, directions and measured flags per δ, and the per-pair verdict fields."""
+    endpoints = 2 * n_robots * (4 + float_bytes)
+    return endpoints + num_deltas * (float_bytes + 4 + 1) + 18
+
+
+def _size(n: float) -> str:
+    for unit in ("B", "kB", "MB", "GB", "TB"):
+        if n < 1000 or unit == "TB":
+            return f"{n:.0f} {unit}" if unit == "B" else f"{n:.1f} {unit}"
+        n /= 1000
+    raise AssertionError
+
+
+def _check_disk(folder: RunFolder, groups: list[_Group], segment: int, k: int, nd: int) -> str:
+    """The disk the missing segments need (all of them, unless the folder holds this run),
+    against what is free: a line to show, or a ValueError when it does not fit."""
+    manifest = folder.path("manifest.json")
+    ours = os.path.exists(manifest) and folder.read_manifest() == folder.manifest
+    todo = 0
+    for group in groups:
+        done = folder.done(group.name) if ours else set()
+        num_seg = max(1, math.ceil(group.num / segment))
+        todo += sum(min(group.num, (j + 1) * segment) - j * segment
+                    for j in range(num_seg) if j not in done)
+    fsize = jnp.zeros((), float).dtype.itemsize
+    need = int(todo * checkpoint_bytes_per_pair(k, nd, fsize) * 1.02) + 2**20
+    free = shutil.disk_usage(folder.out).free
+    if need > free:
+        raise ValueError(f"{folder.out}: the run needs about {_size(need)} of disk for its "
+                         f"checkpoints ({todo:,} pairs to measure) and {_size(free)} are free: "
+                         "choose fewer --pairs or a folder on a larger disk")
+    return (f"{todo:,} pairs to measure; checkpoints of about {_size(need)} ({_size(free)} "
+            f"free in {folder.out})")
 
 
 def _resume_line(folder: RunFolder, groups: list[_Group], segment: int) -> str:
@@ -439,7 +489,8 @@ def _conclude(folder: RunFolder, groups: list[_Group], slices: Mapping[str, tupl
               timings: dict[str, float], stages: _progress.Stages, t0: float) -> AnalysisRun:
     """Process 0 after the measurements: gather, sweep, summarize, write ``summary.json``."""
     n, n_robots = options.n_circles, options.n_robots
-    tallies, kept = _gather(folder, groups, job["segment_pairs"], slices)
+    tallies, kept = _gather(folder, groups, job["segment_pairs"], slices,
+                            tally=state != "done")
     axes = slice_axes(n_robots, n)
     runs = {name: (kept[name], res, text) if axes is None else (kept[name], res, text, axes)
             for name, (text, res) in slices.items()}

@@ -109,3 +109,20 @@ def test_two_processes_equal_one(tmp_path, reference) -> None:
     strip = ("processes", "devices")
     assert {k: v for k, v in stable(summary).items() if k not in strip} == \
         {k: v for k, v in stable(reference).items() if k not in strip}
+
+
+@pytest.mark.slow
+def test_a_process_that_never_joins_is_one_line_after_the_timeout(tmp_path) -> None:
+    env = dict(os.environ, JAX_PLATFORMS="cpu")
+    env.pop("XLA_FLAGS", None)
+    t0 = time.monotonic()
+    out = subprocess.run([sys.executable, "-m", "wedgejax", "analyze", "--out", str(tmp_path),
+                          "--coordinator", f"127.0.0.1:{free_port()}", "--num-processes", "2",
+                          "--process-id", "0", "--init-timeout", "5"], env=env, cwd=ROOT,
+                         capture_output=True, text=True, timeout=120)
+    assert out.returncode == 2, (out.returncode, out.stderr[-2000:])
+    lines = [ln for ln in out.stderr.splitlines() if not ln.startswith("WARNING: Location")]
+    assert lines[-1].startswith("wedgejax analyze: error: not every process joined the run at "
+                                "127.0.0.1:") and "within 5 s" in lines[-1], lines[-3:]
+    assert "Traceback" not in out.stderr and time.monotonic() - t0 < 60
+    assert not list(tmp_path.glob("core*"))

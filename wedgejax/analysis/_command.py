@@ -75,6 +75,9 @@ def configure(sub: argparse._SubParsersAction) -> argparse.ArgumentParser:
     g.add_argument("--coordinator", default=None, help="HOST:PORT of process 0")
     g.add_argument("--num-processes", type=_integer(1), default=None, help="processes")
     g.add_argument("--process-id", type=_integer(0), default=None, help="this process's index")
+    g.add_argument("--init-timeout", type=_integer(1), default=300, metavar="SECONDS",
+                   help="how long to wait for every process to join; then the run stops "
+                        "with an error")
     a.set_defaults(func=run)
     return a
 
@@ -119,7 +122,7 @@ def _start_processes(args: argparse.Namespace) -> None:
 
     explicit = (args.coordinator, args.num_processes, args.process_id)
     if any(x is not None for x in explicit) or _distributed.cluster_detected():
-        _distributed.initialize(*explicit)
+        _distributed.initialize(*explicit, timeout=args.init_timeout)
 
 
 def run(args: argparse.Namespace) -> int:

@@ -8,6 +8,8 @@ collectives, so the processes need a shared file system and a barrier, nothing e
 from __future__ import annotations
 
 import os
+import sys
+import threading
 
 import jax
 
@@ -35,7 +37,9 @@ def initialize(coordinator: str | None = None, num_processes: int | None = None,
         coordinator: ``HOST:PORT`` of process 0.
         num_processes: the number of processes.
         process_id: this process's index, 0 … ``num_processes`` − 1.
-        timeout: seconds to wait for every process to join.
+        timeout: seconds to wait for every process to join. When they have not joined by
+            then, the process prints one line saying so and exits with status 2 (a watchdog;
+            JAX's own timeout, which aborts the process with a core dump, is set later).
 
     Raises:
         ValueError: an incomplete or out-of-range set of arguments.
@@ -52,8 +56,21 @@ def initialize(coordinator: str | None = None, num_processes: int | None = None,
         if not host or not port.isdigit():
             raise ValueError(f"--coordinator must be HOST:PORT, got {coordinator!r}")
     jax.config.update("jax_cpu_collectives_implementation", "gloo")
+    joined = threading.Event()
+
+    def watchdog() -> None:
+        if not joined.wait(timeout):
+            where = f" at {coordinator}" if coordinator else ""
+            sys.stderr.write(f"wedgejax analyze: error: not every process joined the run"
+                             f"{where} within {timeout} s; start all of them (or raise "
+                             "--init-timeout)\n")
+            sys.stderr.flush()
+            os._exit(2)
+
+    threading.Thread(target=watchdog, name="wedgejax-join-watchdog", daemon=True).start()
     jax.distributed.initialize(coordinator, num_processes, process_id,
-                               initialization_timeout=timeout)
+                               initialization_timeout=timeout + 60)
+    joined.set()
 
 
 def process() -> tuple[int, int]:

@@ -76,9 +76,14 @@ def test_import_loads_neither_matplotlib_nor_the_figures():
             "import wedgejax.krobots, wedgejax.render; "
             "from wedgejax.render import EXTRA_FIGURES, animate_plan, animate_plan_k; "
             "print('matplotlib' in sys.modules, 'wedgejax.render.maps' in sys.modules)")
+    assert _printed(code) == ["False", "False", "False", "False", "False"]
+
+
+def _printed(code: str) -> list[str]:
+    """The words a fresh Python process prints running ``code`` from the repository root."""
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                          check=True, cwd=PACKAGE.parent)
-    assert out.stdout.split() == ["False", "False", "False", "False", "False"]
+    return out.stdout.split()
 
 
 def test_rendering_names_load_on_first_use():
@@ -155,9 +160,7 @@ def test_version_and_help_load_no_jax():
             "    with contextlib.suppress(SystemExit), contextlib.redirect_stdout(io.StringIO()):\n"
             "        cli.main(argv)\n"
             "print('jax' in sys.modules, 'matplotlib' in sys.modules, 'numpy' in sys.modules)\n")
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
-                         check=True, cwd=PACKAGE.parent)
-    assert out.stdout.split() == ["False", "False", "True"], out.stdout + out.stderr
+    assert _printed(code) == ["False", "False", "True"]
 
 
 def test_version_comes_from_the_package_metadata():

@@ -128,12 +128,15 @@ def test_ctrl_c_exits_130_with_one_line_and_a_resumable_folder(tmp_path, subproc
     from wedgejax.analysis import _checkpoint
 
     out = tmp_path / "run"
-    child = subprocess.Popen(
-        [sys.executable, "-m", "wedgejax", "analyze", "--out", str(out), "--resolution", "64",
-         "--pairs", "400000"], env=subprocess_env, stdout=subprocess.PIPE,
-        stderr=subprocess.PIPE, text=True,
-        # a child of a non-interactive shell may start with SIGINT ignored: as in a terminal
-        preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
+    argv = ["wedgejax", "analyze", "--out", str(out), "--resolution", "64", "--pairs", "400000"]
+    # A child of a non-interactive shell may start with SIGINT ignored: Python's own handler
+    # first, as a terminal gives it, then the command line as `python -m wedgejax` runs it.
+    launch = ("import runpy, signal, sys\n"
+              "signal.signal(signal.SIGINT, signal.default_int_handler)\n"
+              f"sys.argv = {argv!r}\n"
+              "runpy.run_module('wedgejax', run_name='__main__', alter_sys=True)\n")
+    child = subprocess.Popen([sys.executable, "-c", launch], env=subprocess_env,
+                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     time.sleep(delay)
     assert child.poll() is None, "the run ended before the interrupt"
     child.send_signal(signal.SIGINT)

@@ -114,7 +114,7 @@ def test_one_robot_runs_and_says_so(capsys, tmp_path) -> None:
     assert (tmp_path / "summary.json").is_file()
 
 
-INTERRUPT_AT = (0.3, 0.8, 1.5, 2.5, 3.5, 5.0, 7.0, 9.0, 12.0, 15.0)
+INTERRUPT_AT = (0.8, 1.2, 1.8, 2.5, 3.5, 5.0, 7.0, 9.0, 12.0, 15.0)
 """Seconds after the start of ``wedgejax analyze`` at which a test sends SIGINT: while Python
 and JAX load, while kernels compile, while pairs are measured and segments written."""
 

@@ -285,9 +285,9 @@ def main(argv: list[str] | None = None) -> int:
     how to fix it (``WEDGEJAX_TRACEBACK=1`` re-raises, for debugging).
     """
     argv = list(sys.argv[1:] if argv is None else argv)
-    parser = build_parser()
     command = "wedgejax"
     try:
+        parser = build_parser()
         _unknown_options(parser, argv)
         args = parser.parse_args(argv)
         command = f"wedgejax {args.command}"
@@ -317,7 +317,11 @@ def entry() -> NoReturn:
     (``os._exit``, once the output is flushed), since a normal interpreter shutdown can crash
     while XLA's threads are still at work."""
     _interrupt.install()
-    code = main()
+    try:
+        code = main()
+    except KeyboardInterrupt:                   # between install() and main()'s own handler
+        print("wedgejax: interrupted", file=sys.stderr)
+        code = 130
     if code == 130:
         sys.stdout.flush()
         sys.stderr.flush()

@@ -14,7 +14,9 @@ hooks:
   - docs/hooks.py
 exclude_docs: |
   /hooks.py
+  /_griffe_roles.py
   /requirements.txt
+  __pycache__/
 
 theme:
   name: material
@@ -66,6 +68,11 @@ plugins:
         python:
           paths: ["."]
           options:
+            # docs/_griffe_roles.py turns the Sphinx roles of the docstrings (:func:`plan`,
+            # :class:`~wedgejax.Config`, ...) into links to the documented objects, or into
+            # plain code where the object is not documented on the site
+            extensions:
+              - docs/_griffe_roles.py:SphinxRoles
             docstring_style: google
             docstring_options:
               warn_missing_types: false

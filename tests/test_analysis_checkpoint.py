@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import io
 import json
 import os
 import re
@@ -15,6 +16,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from wedgejax import _progress
 from wedgejax._space import Config
 from wedgejax.analysis import (
     AnalysisResult,
@@ -307,3 +309,30 @@ def test_a_run_that_does_not_fit_the_disk_is_refused_before_it_writes(tmp_path,
                                          r"\(60,528 pairs to measure\) and 1\.0 MB are free"):
         run_analysis(tmp_path / "run", **{**SMALL, "pairs": 60_000})
     assert not (tmp_path / "run" / "manifest.json").exists()
+
+
+def test_a_run_states_its_estimated_time_from_its_first_chunks(monkeypatch) -> None:
+    """The estimate passes over a stage's first two updates (compilation, a recompilation),
+    over a stage too short to time, and speaks once, from the next ``after`` seconds of
+    updates, scaled by the number of processes."""
+    clock = iter([0.0, 10.0, 11.0, 12.0, 13.0])        # start, 3 updates, end: too short
+    monkeypatch.setattr(_progress.time, "perf_counter", lambda: next(clock))
+    out = io.StringIO()
+    stages = _progress.Stages(2, stream=out)
+    stages.expect(3_000_000, processes=2, after=2.0)
+    with stages.stage("slice", 3000) as stage:
+        for _ in range(3):
+            stage.update(1000)
+    clock = iter([20.0, 30.0, 40.0, *np.arange(41.0, 50.0)])   # compile 10 s, recompile 10 s
+    with stages.stage("random", 9000) as stage:
+        for _ in range(8):
+            stage.update(1000)
+    lines = [line for line in out.getvalue().splitlines() if line.startswith("estimated")]
+    assert lines == ["estimated time: about 25 min for 3,000,000 pairs at 2,000 pairs/s "
+                     "(from the first chunks; compiling not included)"]
+
+
+@pytest.mark.parametrize(("seconds", "words"), [(44.6, "45 s"), (600, "10 min"),
+                                                (9000, "2.5 h"), (86400 * 41.2, "41 days")])
+def test_durations_in_words(seconds, words) -> None:
+    assert _progress.duration(seconds) == words

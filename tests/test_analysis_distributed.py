@@ -126,3 +126,28 @@ def test_a_process_that_never_joins_is_one_line_after_the_timeout(tmp_path) -> N
                                 "127.0.0.1:") and "within 5 s" in lines[-1], lines[-3:]
     assert "Traceback" not in out.stderr and time.monotonic() - t0 < 60
     assert not list(tmp_path.glob("core*"))
+
+
+@pytest.mark.slow
+def test_two_processes_from_the_command_line_keep_gloo_out_of_the_output(tmp_path) -> None:
+    """The native collectives' transport messages stay out of stdout; the results are there."""
+    env = dict(os.environ, JAX_PLATFORMS="cpu")
+    env.pop("XLA_FLAGS", None)
+    coordinator = f"127.0.0.1:{free_port()}"
+    procs = [subprocess.Popen([sys.executable, "-m", "wedgejax", "analyze", "--out",
+                               str(tmp_path), "--resolution", "4", "--pairs", "200",
+                               "--targeted", "64", "--chunk-size", "32", "--coordinator",
+                               coordinator, "--num-processes", "2", "--process-id", str(pid)],
+                              env=env, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                              text=True) for pid in range(2)]
+    try:
+        outputs = [p.communicate(timeout=400) for p in procs]
+    finally:
+        for p in procs:
+            if p.poll() is None:
+                p.kill()
+    for p, (out, err) in zip(procs, outputs, strict=True):
+        assert p.returncode == 0, err[-3000:]
+        assert "Gloo" not in out and "Traceback" not in err, out[-2000:]
+    assert "pairs analyzed" in outputs[0][0] and "summary.json" in outputs[0][0]
+    assert outputs[1][0] == ""

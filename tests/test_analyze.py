@@ -179,6 +179,22 @@ def test_random_pairs_are_valid_and_index_deterministic() -> None:
     assert not np.array_equal(np.asarray(s.angle), np.asarray(other.angle))
 
 
+def test_every_bit_of_a_seed_counts() -> None:
+    """Seeds equal modulo 2³² draw different pairs (with 64-bit integers off, too); a seed below
+    2³² draws what it always drew; a bool or a seed outside int64 is refused."""
+    draws = {seed: np.asarray(random_pairs(8, seed)[0].angle)
+             for seed in (0, 2**32, -1, 2**32 - 1, 2**63 - 1, -2**63)}
+    for a, b in ((0, 2**32), (-1, 2**32 - 1), (2**63 - 1, -1), (-2**63, 0)):
+        assert not np.array_equal(draws[a], draws[b]), (a, b)
+    legacy = jax.random.PRNGKey(2**32 - 1)                         # what seeds < 2³² always were
+    np.testing.assert_array_equal(draws[2**32 - 1],
+                                  np.asarray(random_pairs(8, legacy)[0].angle))
+    with pytest.raises(ValueError, match="seed"):
+        random_pairs(8, 2**63)
+    with pytest.raises(TypeError, match="bool"):
+        random_pairs(8, True)
+
+
 def test_targeted_kinds() -> None:
     key = jax.random.PRNGKey(3)
     for kind in ("vertex", "cross", "steep", "U", "V", "W"):

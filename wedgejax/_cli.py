@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import difflib
+import functools
 import os
 import re
 import sys
@@ -110,7 +111,6 @@ def _plan(args: argparse.Namespace) -> int:
     import jax
 
     from . import _explain
-    from ._planner import domain, plan
     from ._space import Config
 
     _check_circles(args.circles)
@@ -122,10 +122,10 @@ def _plan(args: argparse.Namespace) -> int:
         goal = _parse(Config, args.goal, args.circles, "--goal", k,
                       f"as many as --start {_echo(args.start)!r} has")
         _check_robots(k, args.route, _echo(args.start))
-        p = plan(start, goal, n_circles=args.circles, route=args.route)
-        d = int(domain(start, goal, n_circles=args.circles))
+        p, d, length = _plan_domain_length()(start, goal, n_circles=args.circles,
+                                             route=args.route)
         lines = _explain.explain(p)
-        length = float(p.length)
+        d, length = int(d), float(length)
     name = (f"{_explain.DOMAIN_NAMES[d]}'" if args.circles > 1
             else ("non-antipodal", "antipodal")[d])
     robots = "" if k == 2 else f"{k} robot{'s' * (k != 1)}, "
@@ -135,6 +135,20 @@ def _plan(args: argparse.Namespace) -> int:
     for j, line in enumerate(lines):            # explain_k numbers its own steps (k ≠ 2)
         print(f"  {j}. {line}" if j and k == 2 else f"  {line}")
     return 0
+
+
+@functools.cache
+def _plan_domain_length():
+    """The plan, its domain and its length as one compiled call: one trace and one load from
+    the compilation cache in a fresh process, instead of one per function and per operation."""
+    from ._jit import jit
+    from ._planner import domain, plan
+
+    def run(start, goal, n_circles: int, route: str | None):
+        p = plan(start, goal, n_circles=n_circles, route=route, check=False)
+        return p, domain(start, goal, n_circles=n_circles, check=False), p.length
+
+    return jit(run, static_argnames=("n_circles", "route"))
 
 
 def _parse(config_cls, text: str, n_circles: int, option: str, robots: int | None,

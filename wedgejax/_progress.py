@@ -3,7 +3,9 @@ and of a list of steps (:class:`Steps`): a bar on a terminal, one plain line per
 
 Each stage is titled "stage k of N: name". The bar starts after the stage's first update, so the
 time spent compiling before it does not enter its rate or ETA; a terminal gets a tqdm bar, any
-other stream a few plain lines (start, every tenth, end).
+other stream a few plain lines (start, every tenth, end). Given the job's size
+(:meth:`Stages.expect`), one line estimates its time from the first chunks measured after the
+first stage's compilation.
 """
 
 from __future__ import annotations
@@ -31,6 +33,7 @@ class _Stage:
         """Count ``n`` more pairs done."""
         _check_interrupt()
         self.done += int(n)
+        self.stages._observe(self, int(n))
         if self.stages.tty:
             if self.bar is None:
                 from tqdm.auto import tqdm
@@ -57,6 +60,17 @@ class _Stage:
         self.close()
 
 
+def duration(seconds: float) -> str:
+    """A duration in words: ``"45 s"``, ``"12 min"``, ``"3.5 h"``, ``"41 days"``."""
+    if seconds < 90:
+        return f"{seconds:.0f} s"
+    if seconds < 5400:
+        return f"{seconds / 60:.0f} min"
+    if seconds < 172800:
+        return f"{seconds / 3600:.1f} h"
+    return f"{seconds / 86400:,.0f} days"
+
+
 class Stages:
     """The stages of a job, shown on ``stream`` (default stderr) when ``enabled``.
 
@@ -72,11 +86,45 @@ class Stages:
         self.tty = self.enabled and bool(getattr(self.stream, "isatty", lambda: False)())
         self.k = 0
 
-    def line(self, text: str) -> None:
-        """Write one line (when enabled)."""
+    def line(self, text: str, bar: Any = None) -> None:
+        """Write one line (when enabled), above ``bar`` if one is shown."""
         _check_interrupt()
         if self.enabled:
-            print(text, file=self.stream, flush=True)
+            if bar is not None:
+                bar.write(text, file=self.stream)
+            else:
+                print(text, file=self.stream, flush=True)
+
+    def expect(self, pairs: int, processes: int = 1, after: float = 5.0) -> None:
+        """Estimate the job's time, once, for ``pairs`` pairs measured by ``processes``
+        processes at the rate of the first stage that runs ``after`` seconds (and three
+        updates) past its second update: the first waits for the compilation, the second
+        may wait for a recompilation. A job too short for that gets no estimate."""
+        self._expected = (int(pairs), max(1, int(processes)), float(after))
+        self._seen: tuple[_Stage, int, float, int, int] | None = None
+
+    def _observe(self, stage: _Stage, n: int) -> None:
+        expected = getattr(self, "_expected", None)
+        if expected is None:
+            return
+        pairs, processes, after = expected
+        now = time.perf_counter()
+        if self._seen is None or self._seen[0] is not stage:
+            self._seen = (stage, 1, now, 0, 0)
+            return
+        _, updates, t_start, counted, steps = self._seen
+        if updates == 1:                               # the second update starts the clock
+            self._seen = (stage, 2, now, 0, 0)
+            return
+        counted, steps = counted + n, steps + 1
+        self._seen = (stage, updates + 1, t_start, counted, steps)
+        if steps < 3 or now - t_start < after:
+            return
+        rate = counted / (now - t_start) * processes
+        self._expected = None
+        self.line(f"estimated time: about {duration(pairs / rate)} for {pairs:,} pairs at "
+                  f"{rate:,.0f} pairs/s (from the first chunks; compiling not included)",
+                  stage.bar)
 
     def stage(self, name: str, total: int) -> _Stage:
         """Start the next stage, of ``total`` pairs; use as a context manager."""

@@ -122,6 +122,7 @@ def _start_processes(args: argparse.Namespace) -> None:
 
     explicit = (args.coordinator, args.num_processes, args.process_id)
     if any(x is not None for x in explicit) or _distributed.cluster_detected():
+        _distributed.quiet_native_stdout()
         _distributed.initialize(*explicit, timeout=args.init_timeout)
 
 

@@ -7,13 +7,14 @@ collectives, so the processes need a shared file system and a barrier, nothing e
 
 from __future__ import annotations
 
+import io
 import os
 import sys
 import threading
 
 import jax
 
-__all__ = ["initialize", "process", "barrier", "cluster_detected"]
+__all__ = ["initialize", "process", "barrier", "cluster_detected", "quiet_native_stdout"]
 
 
 def cluster_detected() -> bool:
@@ -24,6 +25,25 @@ def cluster_detected() -> bool:
         return True
     size = env.get("OMPI_COMM_WORLD_SIZE", "")
     return size.isdigit() and int(size) > 1
+
+
+def quiet_native_stdout() -> None:
+    """Keep what native code prints on file descriptor 1 out of the output of this process.
+
+    Gloo, the CPU collectives of a multi-process run, prints its transport messages (``[Gloo]
+    Rank 0 is connected to 1 peer ranks …``) to the C-level standard output. Afterwards
+    ``sys.stdout`` writes to a copy of the original descriptor 1, and descriptor 1 itself is
+    ``/dev/null``; standard error is untouched. For the command line, not for a library caller
+    (it replaces ``sys.stdout``).
+    """
+    sys.stdout.flush()
+    keep = os.dup(1)
+    devnull = os.open(os.devnull, os.O_WRONLY)
+    os.dup2(devnull, 1)
+    os.close(devnull)
+    old = sys.stdout
+    sys.stdout = io.TextIOWrapper(io.FileIO(keep, "w"), encoding=old.encoding,
+                                  errors=old.errors, line_buffering=True)
 
 
 def initialize(coordinator: str | None = None, num_processes: int | None = None,

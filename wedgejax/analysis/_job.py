@@ -34,6 +34,7 @@ from ._model import parse
 from ._options import AnalysisOptions
 from ._result import AnalysisResult, Tally
 from ._runner import run_chunks
+from ._seed import key_of
 
 __all__ = ["run_analysis", "scaling", "scaling_pairs", "slice_axes", "AnalysisRun",
            "SCALING_PAIRS", "SEGMENT_CHUNKS"]
@@ -413,9 +414,9 @@ def _run_locked(folder: RunFolder, options: AnalysisOptions, job: dict[str, Any]
                 seed: int, node_slice: bool, segment: int) -> AnalysisRun:
     """:func:`run_analysis` while this process holds the folder's write lock."""
     n, k = options.n_circles, options.n_robots
-    k_samples, k_dirs = jax.random.split(jax.random.PRNGKey(seed))
+    k_samples, k_dirs = jax.random.split(key_of(seed))
     groups, slices = _groups(resolution, pairs, targeted, n, node_slice, k_samples, segment, k)
-    disk = _check_disk(folder, groups, segment, k, len(options.deltas))   # before any write
+    disk, todo = _check_disk(folder, groups, segment, k, len(options.deltas))  # before writing
     state, pid = _open(folder, restart), jax.process_index()
     paths_fn = default_paths_fn(options.num_samples, n, k) if paths_fn is None else paths_fn
     stages = _progress.Stages(len(groups) + 1, progress and pid == 0 and state != "done")
@@ -423,6 +424,7 @@ def _run_locked(folder: RunFolder, options: AnalysisOptions, job: dict[str, Any]
         stages.line(_resume_line(folder, groups, segment))
     if state != "done":
         stages.line(disk)
+        stages.expect(todo, _distributed.process()[1])
     t0 = time.perf_counter()
     timings = {} if state == "done" else _measure_groups(folder, groups, options, k_dirs,
                                                          paths_fn, segment, stages)
@@ -449,9 +451,11 @@ def _size(n: float) -> str:
     raise AssertionError
 
 
-def _check_disk(folder: RunFolder, groups: list[_Group], segment: int, k: int, nd: int) -> str:
+def _check_disk(folder: RunFolder, groups: list[_Group], segment: int, k: int, nd: int
+                ) -> tuple[str, int]:
     """The disk the missing segments need (all of them, unless the folder holds this run),
-    against what is free: a line to show, or a ValueError when it does not fit."""
+    against what is free: a line to show and the pairs to measure, or a ValueError when it
+    does not fit."""
     manifest = folder.path("manifest.json")
     ours = os.path.exists(manifest) and folder.read_manifest() == folder.manifest
     todo = 0
@@ -468,7 +472,7 @@ def _check_disk(folder: RunFolder, groups: list[_Group], segment: int, k: int, n
                          f"checkpoints ({todo:,} pairs to measure) and {_size(free)} are free: "
                          "choose fewer --pairs or a folder on a larger disk")
     return (f"{todo:,} pairs to measure; checkpoints of about {_size(need)} ({_size(free)} "
-            f"free in {folder.out})")
+            f"free in {folder.out})"), todo
 
 
 def _resume_line(folder: RunFolder, groups: list[_Group], segment: int) -> str:

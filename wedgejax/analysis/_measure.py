@@ -7,7 +7,6 @@ import functools
 from collections.abc import Callable, Sequence
 from typing import Any, cast
 
-import jax
 import jax.numpy as jnp
 import numpy as np
 
@@ -20,6 +19,7 @@ from ._model import robots_of
 from ._options import DELTAS, NUM_SAMPLES, AnalysisOptions
 from ._result import AnalysisResult
 from ._runner import run_chunks
+from ._seed import key_of
 
 __all__ = ["jump", "analyze_pairs", "default_paths_fn", "PathsFn"]
 
@@ -89,7 +89,7 @@ def _measure(start: Config, goal: Config, options: AnalysisOptions, key, paths_f
                          f"{s.shape[0]} pairs")
     paths_fn = default_paths_fn(options.num_samples, options.n_circles, options.n_robots) \
         if paths_fn is None else paths_fn
-    key = jax.random.PRNGKey(key) if isinstance(key, int | np.integer) else key
+    key = key_of(key)
 
     def pairs(lo: int, hi: int) -> tuple[Config, Config]:
         return s[lo:hi], g[lo:hi]

@@ -26,6 +26,7 @@ from .._types import Array, Bool, Int
 from ..krobots import status_k
 from ..krobots._config import LETTERS
 from ._model import robots_of
+from ._seed import key_of
 
 __all__ = ["slice_grid", "random_pairs", "targeted_pairs", "TARGETS", "GENERIC_GOAL",
            "NODE_GOAL", "STEEP_RANGE", "CROSS_RANGE", "SliceAxes", "slice_configs"]
@@ -386,7 +387,7 @@ def _draw(kind: str, num: int, key, n_circles: int, index_offset: int, n_robots:
         raise ValueError(f"n_robots must be an integer >= 1, got {n_robots!r}")
     if num < 0:
         raise ValueError(f"the number of pairs must be >= 0, got {num}")
-    key = jax.random.PRNGKey(key) if isinstance(key, int | np.integer) else key
+    key = key_of(key)
     index = jnp.arange(index_offset, index_offset + num, dtype=jnp.uint32)
     if n_robots == 2:
         return _pairs(key, index, kind=kind, n_circles=int(n_circles))

@@ -85,6 +85,8 @@ class Stages:
         self.stream = sys.stderr if stream is None else stream
         self.tty = self.enabled and bool(getattr(self.stream, "isatty", lambda: False)())
         self.k = 0
+        self._expected: tuple[int, int, float] | None = None
+        self._seen: tuple[_Stage, int, float, int, int] | None = None
 
     def line(self, text: str, bar: Any = None) -> None:
         """Write one line (when enabled), above ``bar`` if one is shown."""
@@ -101,10 +103,10 @@ class Stages:
         updates) past its second update: the first waits for the compilation, the second
         may wait for a recompilation. A job too short for that gets no estimate."""
         self._expected = (int(pairs), max(1, int(processes)), float(after))
-        self._seen: tuple[_Stage, int, float, int, int] | None = None
+        self._seen = None
 
     def _observe(self, stage: _Stage, n: int) -> None:
-        expected = getattr(self, "_expected", None)
+        expected = self._expected
         if expected is None:
             return
         pairs, processes, after = expected

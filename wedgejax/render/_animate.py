@@ -19,8 +19,8 @@ from . import _draw as draw
 from . import _geometry as geo
 from ._scene import K_SAMPLE_PAIR, SAMPLE_PAIR, k_sample_case, sample_case, steps_at
 
-__all__ = ["animate_plan", "animate_plan_k", "KFrames", "krobot_frames", "krobots_plan_gif",
-           "STEP_WORDS"]
+__all__ = ["animate_plan", "animate_plan_k", "PlanFrames", "plan_frames", "KFrames",
+           "krobot_frames", "krobots_plan_gif", "STEP_WORDS"]
 
 STEP_WORDS = ("retract onto G", "to a vertex of G", "a route in G", "from a vertex of G",
               "from G to P_f")
@@ -54,6 +54,29 @@ def animate_plan(path: str | os.PathLike, frames: int = 80, dpi: int = 88,
     Raises:
         ValueError: a configuration of ``pair`` does not parse or is invalid.
     """
+    return _save_gif(plan_frames(pair, frames, dpi).images, path, frame_ms)
+
+
+@dataclasses.dataclass(frozen=True, eq=False)
+class PlanFrames:
+    """The frames of :func:`animate_plan`.
+
+    Attributes:
+        images: the frames (PIL images, 64 colours).
+        t: ``(F,)`` the path parameter of each frame.
+        titles: the title text of each frame (t and the step named).
+        figure: the matplotlib ``Figure`` the frames were drawn from (its last frame).
+    """
+
+    images: list
+    t: np.ndarray
+    titles: list[str]
+    figure: Any
+
+
+def plan_frames(pair: tuple[str, str] = SAMPLE_PAIR, frames: int = 80, dpi: int = 88
+                ) -> PlanFrames:
+    """The frames of :func:`animate_plan` (see :class:`PlanFrames`)."""
     from .._planner import plan_paths
 
     case = sample_case(pair)
@@ -61,8 +84,8 @@ def animate_plan(path: str | os.PathLike, frames: int = 80, dpi: int = 88,
     circle, angle = np.asarray(samples.circle), np.asarray(samples.angle, float)
     t = np.linspace(0.0, 1.0, frames)
     steps = [STEP_NAMES[int(s)] for s in steps_at(case.t_edges, case.step, t)]
-    images = _frames(circle, angle, t, steps, pair, case.plan.n_circles, dpi)
-    return _save_gif(images, path, frame_ms)
+    images, titles, fig = _frames(circle, angle, t, steps, pair, case.plan.n_circles, dpi)
+    return PlanFrames(images, t, titles, fig)
 
 
 def _save_gif(images: list, path: str | os.PathLike, frame_ms: int) -> Path:
@@ -114,8 +137,9 @@ def _grab(canvas):
 
 
 def _frames(circle: np.ndarray, angle: np.ndarray, t: np.ndarray, steps: list[str],
-            pair: tuple[str, str], n_circles: int, dpi: int) -> list:
-    """The GIF's frames: a static picture drawn once, the moving artists blitted on a copy."""
+            pair: tuple[str, str], n_circles: int, dpi: int) -> tuple[list, list[str], Any]:
+    """The GIF's frames: a static picture drawn once, the moving artists blitted on a copy;
+    with the title of each frame and the figure."""
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
 
@@ -135,7 +159,7 @@ def _frames(circle: np.ndarray, angle: np.ndarray, t: np.ndarray, steps: list[st
     state = ax_x.plot([], [], "o", ms=8, color="#e11d48", mec="white", zorder=9,
                       animated=True)[0]
     offsets = (np.array([0.0, 0.26]), np.array([0.0, -0.26]))
-    images = []
+    images, titles = [], []
     for k in range(len(t)):
         canvas.restore_region(background)
         _show_robots(ax_g, markers, names, circle[k], angle[k], net.n, offsets)
@@ -149,7 +173,8 @@ def _frames(circle: np.ndarray, angle: np.ndarray, t: np.ndarray, steps: list[st
         title.set_text(f"P_i = {pair[0]}  →  P_f = {pair[1]}    t = {t[k]:.2f}  ({steps[k]} step)")
         fig.draw_artist(title)
         images.append(_grab(canvas))
-    return images
+        titles.append(title.get_text())
+    return images, titles, fig
 
 
 # -- k robots --------------------------------------------------------------------------------------

@@ -993,10 +993,13 @@ def fig36_second_nc(fig: Figure) -> str:
         circle, angle = segment_samples(case, k)
         draw.flat_path(ax_n, circle, angle, color=draw.STEP_COLOR[2], lw=2.8)
         pts = draw.chain_path(ax_c, layout, circle, angle, color=draw.STEP_COLOR[2])
-        for ax, xy in ((ax_n, geo.flat_pieces(circle, angle)[0]), (ax_c, pts)):
+        # The move's number: beside the straight move in N, on the curved one in C (beside
+        # it, the first number would cover the label of the node CC(1,2)).
+        for ax, xy, (dx, ha) in ((ax_n, geo.flat_pieces(circle, angle)[0], (0.04, "left")),
+                                 (ax_c, pts, (0.0, "center"))):
             mid = xy[len(xy) // 2]
-            ax.text(mid[0] + 0.04, mid[1] + 0.04, str(number), fontsize=9, fontweight="bold",
-                    color=draw.STEP_COLOR[2], zorder=11,
+            ax.text(mid[0] + dx, mid[1] + dx, str(number), fontsize=9, fontweight="bold",
+                    ha=ha, va="baseline" if dx else "center", color=draw.STEP_COLOR[2], zorder=11,
                     bbox=dict(boxstyle="circle,pad=0.15", fc="white", ec=draw.STEP_COLOR[2]))
     for k, end in ((moves[0], False), (moves[-1], True)):
         text = _endpoint_labels(1, True) if not end else _endpoint_labels(len(case.step) - 2,

@@ -8,11 +8,15 @@ import shlex
 import textwrap
 from collections.abc import Iterable
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from ._registry import EXTRA_FIGURES, FIGURES, ExtraSpec, FigureSpec, figure_spec
 
-__all__ = ["render_figures", "render_figure", "render_extra", "write_index", "figures_command",
-           "FORMATS"]
+if TYPE_CHECKING:
+    from matplotlib.figure import Figure
+
+__all__ = ["render_figures", "render_figure", "build_figure", "render_extra", "write_index",
+           "figures_command", "FORMATS"]
 
 FORMATS = ("png", "pdf", "svg")
 INDEX_NAME = "README.md"
@@ -42,16 +46,37 @@ def render_figure(spec: FigureSpec, path: str | os.PathLike, fmt: str = "png", d
     Returns:
         The figure's note.
     """
+    fig, note = build_figure(spec)
+    description = f"Figure {spec.number}. {spec.caption}. {note}"
+    fig.savefig(path, format=fmt, dpi=dpi, metadata=_metadata(fmt, spec.caption, description))
+    return note
+
+
+def build_figure(spec: FigureSpec | ExtraSpec) -> tuple[Figure, str]:
+    """Draw one picture of the registry (a paper's figure or a picture beyond the paper's) into
+    a new figure on an Agg canvas, as :func:`render_figure` and :func:`render_extra` save it.
+
+    Args:
+        spec: a :data:`FIGURES` entry, or an :data:`EXTRA_FIGURES` entry that is not animated.
+
+    Returns:
+        The figure (title and note drawn, not saved) and its note.
+
+    Raises:
+        ValueError: ``spec`` is an animation (it is written as frames, not one figure).
+    """
+    if isinstance(spec, ExtraSpec):
+        if spec.animated:
+            raise ValueError(f"{spec.stem} is an animation, not one figure")
+        return _build(spec.draw, spec.size, None)
     # mathtext sets the subscript of \bigvee below it; {\bigvee}_3 puts it beside, as in TeX.
     title = spec.tex.replace(r"\bigvee_", r"{\bigvee}_")
-    return _draw_and_save(spec.draw, spec.size, f"Figure {spec.number}. {title}",
-                          spec.caption, f"Figure {spec.number}. ", path, fmt, dpi)
+    return _build(spec.draw, spec.size, f"Figure {spec.number}. {title}")
 
 
-def _draw_and_save(draw, size: tuple[float, float], title: str | None, caption: str,
-                   prefix: str, path: str | os.PathLike, fmt: str, dpi: int) -> str:
-    """Draw into a new figure (``title`` as its title unless None), the note under it, and save
-    it with the caption in its metadata; return the note."""
+def _build(draw, size: tuple[float, float], title: str | None) -> tuple[Figure, str]:
+    """Draw into a new figure (``title`` as its title unless None) with the note under it;
+    return the figure and the note."""
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
 
@@ -62,9 +87,13 @@ def _draw_and_save(draw, size: tuple[float, float], title: str | None, caption: 
         fig.suptitle(title, fontsize=12)
     fig.supxlabel(textwrap.fill(note, width=int(size[0] * 16)), fontsize=7.5,
                   style="italic", color="#334155")
-    description = f"{prefix}{caption}. {note}"
-    fig.savefig(path, format=fmt, dpi=dpi, metadata=_metadata(fmt, caption, description))
-    return note
+    # Constrained layout places a legend anchored outside an equal-aspect axes by where the
+    # axes were before its pass (Figure 6's legend would touch the note): one pass here, so the
+    # draw that saves the figure finds the legend settled.
+    engine = fig.get_layout_engine()
+    if engine is not None:
+        engine.execute(fig)
+    return fig, note
 
 
 def extra_path(spec: ExtraSpec, out: str | os.PathLike, fmt: str = "png") -> Path:
@@ -92,7 +121,10 @@ def render_extra(spec: ExtraSpec, out: str | os.PathLike, fmt: str = "png", dpi:
     path = extra_path(spec, out, fmt)
     if spec.animated:
         return path, spec.draw(path)
-    return path, _draw_and_save(spec.draw, spec.size, None, spec.caption, "", path, fmt, dpi)
+    fig, note = build_figure(spec)
+    fig.savefig(path, format=fmt, dpi=dpi,
+                metadata=_metadata(fmt, spec.caption, f"{spec.caption}. {note}"))
+    return path, note
 
 
 def figures_command(out: str | os.PathLike, only: Iterable[int] | None = None, fmt: str = "png",

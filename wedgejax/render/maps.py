@@ -148,7 +148,8 @@ def _frame(ax: Axes, n: int, title: str, axes: SliceAxes | None = None) -> None:
 
     A square's edges 0 and 1 are both the junction v; between two squares the tick reads "1|0"
     (the end of one circle, the start of the next). ``axes`` (k ≠ 2 robots): the robots on x
-    and y, and a second title line saying which robots vary and where the others are fixed.
+    and y, and a second title line saying which robots vary and where the others are fixed
+    (two lines where one would pass the room beside the panel, :func:`_title_room`).
     """
     x, y = ("A", "B") if axes is None else (_LETTERS[r] for r in axes.robots)
     ticks = [k + f for k in range(n) for f in (0.0, 0.5)] + [n]
@@ -174,8 +175,30 @@ def _frame(ax: Axes, n: int, title: str, axes: SliceAxes | None = None) -> None:
                   fontsize=_LABEL_PT)
     ax.set_ylabel(f"robot {y}: turns from v (0 and 1 are both v)", fontsize=_LABEL_PT)
     if axes is not None:
-        title = f"{title}\n{axes.label}"
+        room = _title_room(ax)
+        label = _wrap(axes.label, room, _PANEL_PT, bold=True)
+        if "\n" in label:          # too wide: the robots that vary, then those fixed
+            label = "\n".join(_wrap(part, room, _PANEL_PT, bold=True)
+                              for part in axes.label.split("; "))
+        title = f"{title}\n{label}"
     ax.set_title(title, fontsize=_PANEL_PT, weight="bold")
+
+
+def _title_room(ax: Axes) -> float:
+    """The width in inches a title centred over ``ax`` may take: twice the distance from the
+    axes' centre to the figure's nearer side or halfway to the next panel beside it (colorbars
+    aside), less a margin."""
+    fig = _figure_of(ax)
+    w, _ = fig.get_size_inches()
+    box = ax.get_position()
+    centre = (box.x0 + box.x1) / 2 * w
+    half = min(centre, w - centre)
+    for other in fig.axes:
+        b = other.get_position()
+        beside = b.y0 < box.y1 and box.y0 < b.y1 and (b.x1 <= box.x0 or box.x1 <= b.x0)
+        if beside and other.get_label() != "<colorbar>":
+            half = min(half, abs((b.x0 + b.x1) / 2 * w - centre) / 2)
+    return 2 * half - 0.2
 
 
 def _legend(ax: Axes, handles: Sequence[Any]) -> None:

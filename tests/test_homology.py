@@ -35,7 +35,7 @@ def test_betti_numbers_subdivision_invariant(n: int) -> None:
 @given(n=small, m=subdivisions)
 def test_euler_characteristic(n: int, m: int) -> None:
     complex_ = abrams_complex(n, m)
-    b0, b1, b2 = betti_numbers(n, m)
+    b0, b1, b2 = betti_numbers(n, subdivision=m)
     assert complex_.euler_characteristic == b0 - b1 + b2 == 1 - b1 == -3 * n * (n - 1)
 
 
@@ -106,3 +106,19 @@ def test_bad_input_raises_for_helpers() -> None:
         tc_of_graph(-1)
     with pytest.raises(ValueError):
         graph_betti_number(5, 1)
+
+
+def test_the_second_argument_is_the_number_of_robots() -> None:
+    """``betti_numbers(n, k)`` is k robots' answer for every k (it once read k as the
+    subdivision and answered for two robots); the subdivision is a keyword."""
+    from wedgejax.krobots import betti_numbers as betti_numbers_k
+
+    assert betti_numbers(3, 3) == betti_numbers_k(3, 3) == (1, 121, 0, 0)
+    assert betti_numbers(2, 1) == (1, 2)
+    assert betti_numbers(3, 2) == betti_numbers(3) == (1, 19, 0)
+    assert betti_numbers(2, 3, subdivision=5) == betti_numbers(2, 3)
+    with pytest.raises(TypeError):
+        betti_numbers(2, 2, 4)                             # subdivision: keyword only
+    for bad in (0, 2.5, True):
+        with pytest.raises(ValueError, match="n_robots"):
+            betti_numbers(2, bad)

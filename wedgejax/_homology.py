@@ -9,11 +9,19 @@ algebra. Pure numpy/stdlib.
 
 from __future__ import annotations
 
-import numbers
 from dataclasses import dataclass
 from functools import cached_property
 
 import numpy as np
+
+from ._cells import (
+    GraphCell,
+    _boundary_chain,
+    _check_int,
+    _closure,
+    _dim,
+    _subdivided_wedge,
+)
 
 __all__ = [
     "CellComplex",
@@ -24,9 +32,6 @@ __all__ = [
     "topological_complexity",
 ]
 
-Vertex = str
-Edge = tuple[Vertex, Vertex]
-GraphCell = Vertex | Edge
 Cell = tuple[GraphCell, GraphCell]
 
 #: The Mersenne prime 2^31 - 1: residues are < 2^31, so a product of two fits in int64.
@@ -61,38 +66,6 @@ class CellComplex:
         """b_k = dim C_k - rank ∂_k - rank ∂_{k+1}, with ranks taken modulo :data:`PRIME`."""
         ranks = [0, *(_rank_mod_p(d) for d in self.boundary), 0]
         return tuple(len(c) - ranks[k] - ranks[k + 1] for k, c in enumerate(self.cells))
-
-
-def _check_int(name: str, value: object, minimum: int) -> int:
-    if isinstance(value, bool) or not isinstance(value, numbers.Integral):
-        raise ValueError(f"{name} must be an integer, got {value!r}")
-    if value < minimum:
-        raise ValueError(f"{name} must be >= {minimum}, got {value}")
-    return int(value)
-
-
-def _subdivided_wedge(n_circles: int, subdivision: int) -> tuple[list[Vertex], list[Edge]]:
-    """G: loop k is the cycle v - wk.1 - ... - wk.(m-1) - v of ``m = subdivision`` edges."""
-    vertices: list[Vertex] = ["v"]
-    edges: list[Edge] = []
-    for k in range(1, n_circles + 1):
-        loop = ["v", *(f"w{k}.{j}" for j in range(1, subdivision)), "v"]
-        vertices.extend(loop[1:-1])
-        edges.extend(zip(loop[:-1], loop[1:], strict=True))
-    return vertices, edges
-
-
-def _closure(c: GraphCell) -> set[Vertex]:
-    return {c} if isinstance(c, str) else set(c)
-
-
-def _dim(c: GraphCell) -> int:
-    return 0 if isinstance(c, str) else 1
-
-
-def _boundary_chain(c: GraphCell) -> list[tuple[int, Vertex]]:
-    """∂ of a cell of G as (sign, vertex) terms: ∂[u, w] = w - u, ∂(vertex) = 0."""
-    return [] if isinstance(c, str) else [(-1, c[0]), (1, c[1])]
 
 
 def abrams_complex(n_circles: int, subdivision: int = 3) -> CellComplex:
@@ -165,26 +138,37 @@ def _rank_mod_p(matrix: np.ndarray, p: int = PRIME) -> int:
     return rank
 
 
-def betti_numbers(n_circles: int, subdivision: int = 3) -> tuple[int, int, int]:
-    """The Betti numbers (b₀, b₁, b₂) of C²(Γ), Γ the wedge of ``n_circles`` circles.
+def betti_numbers(n_circles: int, n_robots: int = 2, *, subdivision: int | None = None
+                  ) -> tuple[int, ...]:
+    """The Betti numbers (b₀, …, b_k) of C^k(Γ), k robots on the wedge Γ of ``n_circles``
+    circles.
 
-    Computed from Abrams' complex D²(G) (:func:`abrams_complex`) by exact ranks of its boundary
-    matrices: b_k = dim C_k − rank ∂_k − rank ∂_{k+1}. The expected answer is
-    (1, 3n(n − 1) + 1, 0), but nothing here uses that formula; the network N gives the same b₁
-    independently.
+    Computed from Abrams' discretized configuration space by exact ranks of its boundary
+    matrices: b_i = dim C_i − rank ∂_i − rank ∂_{i+1}. For two robots the complex is D²(G)
+    (:func:`abrams_complex`) and the expected answer (1, 3n(n − 1) + 1, 0), which nothing here
+    uses; the network N gives the same b₁ independently. For k ≠ 2 robots it is
+    :func:`wedgejax.krobots.betti_numbers`.
 
     Args:
         n_circles: the number n ≥ 1 of circles.
-        subdivision: edges per circle of the subdivided graph (≥ 3; the answer does not depend
-            on it).
+        n_robots: the number k ≥ 1 of robots.
+        subdivision: edges per circle of the subdivided graph (default 3 for two robots,
+            max(3, k + 1) otherwise; the answer does not depend on it).
 
     Returns:
-        ``(b0, b1, b2)`` as Python ints.
+        ``(b0, …, bk)`` as Python ints: k + 1 numbers.
 
     Raises:
-        ValueError: ``n_circles`` or ``subdivision`` is not an integer or is below its minimum.
+        ValueError: ``n_circles``, ``n_robots`` or ``subdivision`` is not an integer or is
+            below its minimum.
     """
-    b0, b1, b2 = abrams_complex(n_circles, subdivision).betti_numbers
+    k = _check_int("n_robots", n_robots, 1)
+    if k != 2:
+        from .krobots._homology import betti_numbers as betti_numbers_k
+
+        return betti_numbers_k(n_circles, k, subdivision)
+    b0, b1, b2 = abrams_complex(n_circles, 3 if subdivision is None else subdivision
+                                ).betti_numbers
     return b0, b1, b2
 
 
@@ -245,7 +229,7 @@ def topological_complexity(n_circles: int) -> int:
         ValueError: ``n_circles`` is not an integer or is below 1.
         RuntimeError: the computed complex is not connected (b₀ ≠ 1), which would be a bug.
     """
-    b0, b1, _ = betti_numbers(n_circles)
+    b0, b1, _ = betti_numbers(n_circles, 2)
     if b0 != 1:
         raise RuntimeError(f"D²(G) should be connected, found b0 = {b0}")
     return tc_of_graph(b1)

@@ -17,7 +17,7 @@ from __future__ import annotations
 import math
 from fractions import Fraction
 
-from .._homology import (
+from .._cells import (
     GraphCell,
     _boundary_chain,
     _check_int,

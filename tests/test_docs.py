@@ -23,11 +23,23 @@ LINK = re.compile(r"\]\(([^)#\s]+)(?:#[^)]*)?\)")
 
 
 def test_readme_links_resolve():
+    """Every relative link and image of README resolves from the repository root, as a code
+    host resolves it, to a file the repository tracks (not one only this checkout has)."""
     text = (ROOT / "README.md").read_text(encoding="utf-8")
     targets = [t for t in LINK.findall(text) if "://" not in t]
     assert len(targets) >= 10
+    assert any(t.endswith((".png", ".gif")) for t in targets)
     for target in targets:
+        assert not target.startswith(("/", "..")), target
         assert (ROOT / target).exists(), target
+    if not (ROOT / ".git").exists():                # an unpacked source distribution
+        return
+    listed = subprocess.run(["git", "ls-files", "--", *targets], cwd=ROOT, capture_output=True,
+                            text=True, check=True).stdout.splitlines()
+    tracked = {Path(p).as_posix() for p in listed}
+    missing = [t for t in targets
+               if not (ROOT / t).is_dir() and Path(t).as_posix() not in tracked]
+    assert not missing, f"README links to files git does not track: {missing}"
 
 
 def test_pages_link_only_to_pages_and_figures():

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import jax
+import jax.numpy as jnp
 import numpy as np
 import pytest
 
@@ -51,3 +52,37 @@ def test_refine_reports_its_outcomes_in_the_same_enumeration():
     assert int(res.status) in (Status.CONVERGED, Status.MAX_STEPS, Status.KEPT_INPUT)
     broken = wj.Config(paths.circle, paths.angle.at[3, 0].set(np.nan))
     assert int(wj.refine(broken, max_steps=20).status) == Status.INVALID_INPUT
+
+
+def test_error_if_under_vmap_calls_back_only_when_an_entry_fails(monkeypatch) -> None:
+    """One unbatched "any entry failed" predicate guards the host callback: a valid batch
+    under ``vmap`` runs no callback (the branch stays a ``cond``), a failing one calls it once
+    with the least failing code and the count over the whole batch, and raises."""
+    from wedgejax import _status
+
+    calls = []
+    real = _status._raise_failed
+
+    def counted(code, count, what):
+        calls.append((int(code), int(count)))
+        real(code, count, what)
+
+    monkeypatch.setattr(_status, "_raise_failed", counted)
+
+    def checked(code):
+        _status.error_if(code, "plan")
+        return code + 1
+
+    batched = jax.jit(jax.vmap(jax.vmap(checked)))
+    valid = jnp.zeros((8, 64), jnp.int32)
+    np.testing.assert_array_equal(batched(valid), valid + 1)
+    jax.effects_barrier()
+    assert calls == []
+    jaxpr = str(jax.make_jaxpr(jax.vmap(checked))(valid[0]))
+    assert "cond[" in jaxpr
+    assert jaxpr.count("debug_callback[") == 1                  # not one per batch element
+    failing = valid.at[3, 17].set(int(Status.COLLISION)).at[5, 2].set(int(Status.NAN))
+    with pytest.raises(Exception, match=r"plan failed: angle is NaN .*status 1; 2 failing"):
+        jax.block_until_ready(batched(failing))
+        jax.effects_barrier()
+    assert calls == [(int(Status.NAN), 2)]

@@ -16,8 +16,14 @@ from typing import ClassVar
 import jax
 import jax.numpy as jnp
 import numpy as np
+from jax.interpreters import batching, mlir
 
-__all__ = ["Status", "error_if", "message"]
+try:
+    from jax.extend.core import Primitive
+except ImportError:                    # older JAX
+    from jax.core import Primitive  # type: ignore[no-redef,attr-defined]
+
+__all__ = ["Status", "error_if", "message", "unvmap_any"]
 
 
 class Status(enum.IntEnum):
@@ -88,11 +94,64 @@ def raise_on_failure(code, what: str) -> None:
                          f"{len(bad)} failing in total)")
 
 
+_REDUCERS = {"any": jnp.any, "min": jnp.min, "count": lambda x: jnp.sum(x, dtype=jnp.int32)}
+
+
+def _reduce_impl(x, *, how: str):
+    return _REDUCERS[how](x)
+
+
+def _reduce_abstract(x, *, how: str):
+    dtype = {"any": np.dtype(bool), "count": np.dtype(np.int32)}.get(how, x.dtype)
+    return jax.core.ShapedArray((), dtype)
+
+
+def _reduce_batch(args, dims, *, how: str):
+    (x,), _ = args, dims
+    return _unvmap_reduce_p.bind(x, how=how), None           # not mapped: the whole batch
+
+
+_unvmap_reduce_p = Primitive("wedgejax_unvmap_reduce")
+_unvmap_reduce_p.def_impl(_reduce_impl)
+_unvmap_reduce_p.def_abstract_eval(_reduce_abstract)
+batching.primitive_batchers[_unvmap_reduce_p] = _reduce_batch
+mlir.register_lowering(_unvmap_reduce_p, mlir.lower_fun(_reduce_impl, multiple_results=False))
+
+
+def unvmap_any(x: jax.Array) -> jax.Array:
+    """Whether any entry of the bool array ``x`` is True, over every axis and, under ``vmap``,
+    over every batch element too: a scalar that is never batched (equinox's ``unvmap_any``).
+
+    A ``lax.cond`` on it stays a branch under ``vmap`` instead of becoming a select that runs
+    both sides.
+    """
+    return _unvmap_reduce_p.bind(jnp.asarray(x, bool), how="any")
+
+
+def _unvmap_min(x: jax.Array) -> jax.Array:
+    """The least entry of ``x`` over every axis and every ``vmap`` batch element (unbatched)."""
+    return _unvmap_reduce_p.bind(jnp.asarray(x), how="min")
+
+
+def _unvmap_count(x: jax.Array) -> jax.Array:
+    """The number of True entries of ``x`` over every axis and every ``vmap`` batch element."""
+    return _unvmap_reduce_p.bind(jnp.asarray(x, bool), how="count")
+
+
+def _raise_failed(code, count, what: str) -> None:
+    raise ValueError(f"{what} failed: {message(int(code))} (status {int(code)}; {int(count)} "
+                     "failing in total)")
+
+
 def error_if(code: jax.Array, what: str) -> None:
     """Raise ``ValueError`` at run time if any entry of the traced ``code`` is not ``OK``.
 
-    Works eagerly and inside ``jit``/``vmap`` (a host callback, as ``equinox.error_if`` does);
-    under ``jit`` JAX re-raises it as its runtime error whose text holds this message.
+    Works eagerly and inside ``jit``/``vmap``; under ``jit`` JAX re-raises it as its runtime
+    error whose text holds this message. As ``equinox.error_if`` does, the host callback runs
+    only under a ``lax.cond`` on "some entry failed" (:func:`unvmap_any`, one predicate for the
+    whole batch): a valid batch costs a few reductions and no callback. The message names the
+    least failing code and how many entries fail, over the whole batch (``vmap`` axes
+    included): the callback takes these two scalars, never the batch, so it runs once.
 
     Args:
         code: int ``(*batch,)`` :class:`Status` codes.
@@ -101,4 +160,12 @@ def error_if(code: jax.Array, what: str) -> None:
     Raises:
         ValueError: (at run time) where some ``code != 0``.
     """
-    jax.debug.callback(functools.partial(raise_on_failure, what=what), jnp.asarray(code))
+    code = jnp.asarray(code)
+
+    def fail(code):
+        bad = code != Status.OK
+        first = _unvmap_min(jnp.where(bad, code, jnp.iinfo(code.dtype).max))
+        jax.debug.callback(functools.partial(_raise_failed, what=what), first,
+                           _unvmap_count(bad))
+
+    jax.lax.cond(unvmap_any(code != Status.OK), fail, lambda code: None, code)

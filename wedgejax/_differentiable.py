@@ -27,7 +27,7 @@ import jax.numpy as jnp
 import numpy as np
 
 from ._planner import Plan, plan
-from ._space import Config, gamma_distance
+from ._space import Config, check_int32, gamma_distance
 from ._types import Array, ArrayLike, Float, Scalar, no_type_check
 from .krobots._planner import KPlan
 
@@ -101,7 +101,6 @@ def _broadcast(circle, angle):
     return np.broadcast_to(circle, np.broadcast_shapes(circle.shape, np.shape(angle)))
 
 
-@functools.partial(jax.jit, static_argnames=("n_circles", "route", "cost"))
 def path_cost(start_angle: ArrayLike, goal_angle: ArrayLike, start_circle: ArrayLike,
               goal_circle: ArrayLike, n_circles: int = 3, route: str | None = None,
               cost: str = "length") -> Scalar:
@@ -110,7 +109,9 @@ def path_cost(start_angle: ArrayLike, goal_angle: ArrayLike, start_circle: Array
     Angles first, so ``jax.value_and_grad(path_cost, argnums=(0, 1))`` differentiates with respect
     to both endpoints' angles ``(*batch, k)``; circles are integer ``(*batch, k)`` (no gradient).
     k robots from the last axis (k ≠ 2: :func:`~wedgejax.krobots.plan_k`). Jit-compiled;
-    invalid pairs give NaN.
+    invalid pairs give NaN. Concrete circles are checked before the kernel's ``jit``, which
+    would narrow int64 to int32 with 64-bit mode off; inside a caller's ``jit`` they arrive
+    narrowed already (:class:`~wedgejax.Config`).
 
     Args:
         start_angle: angles of P_i ``(*batch, k)`` (fractions of a turn).
@@ -126,8 +127,17 @@ def path_cost(start_angle: ArrayLike, goal_angle: ArrayLike, start_circle: Array
 
     Raises:
         ValueError: an unknown ``cost``, a ``route`` for k ≠ 2, start and goal with
-            different k.
+            different k; a concrete circle outside int32, naming its entry.
     """
+    check_int32(start_circle, "start_circle")
+    check_int32(goal_circle, "goal_circle")
+    return _path_cost_jit(start_angle, goal_angle, start_circle, goal_circle,
+                          n_circles=n_circles, route=route, cost=cost)
+
+
+@functools.partial(jax.jit, static_argnames=("n_circles", "route", "cost"))
+def _path_cost_jit(start_angle, goal_angle, start_circle, goal_circle, n_circles, route, cost):
+    """:func:`path_cost` as one kernel."""
     if cost not in COSTS:
         raise ValueError(f"cost must be one of {COSTS}, got {cost!r}")
     dtype = jnp.result_type(start_angle, goal_angle, float)

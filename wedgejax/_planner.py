@@ -46,6 +46,7 @@ from ._retract import retract_unchecked as retract
 from ._retract import same_circle
 from ._space import (
     Config,
+    _as_array,
     as_config,
     as_float,
     common_float,
@@ -169,8 +170,16 @@ def _two_robots(route: str | None, **configs) -> bool:
 
 
 def _k_configs(**configs) -> list[Config]:
-    """k-robot Config arguments through the one check (:func:`~wedgejax._space.as_config`)."""
-    return [as_config(cfg, name, robots=None) for name, cfg in configs.items()]
+    """k-robot Config arguments through the one check (:func:`~wedgejax._space.as_config`).
+
+    Concrete ones keep their circles as given, so that validation quotes them as given (2³²,
+    not the 2³¹ − 1 it is clipped to); traced ones are converted (a wrong dtype marked).
+    """
+    out = []
+    for name, cfg in configs.items():
+        checked = as_config(cfg, name, robots=None)
+        out.append(Config(_as_array(cfg.circle), checked.angle) if is_concrete(cfg) else checked)
+    return out
 
 
 def _prepare(start, goal, n_circles, route, check):
@@ -712,7 +721,8 @@ def is_node_point(cfg: Config, n_circles: int = 3, *, check: bool = True
         ValueError: (eagerly, with ``check``) an invalid configuration; a bad ``n_circles``.
     """
     if not _two_robots(None, cfg=cfg):
-        return is_vertex_k(as_config(cfg, "cfg", robots=None), n_circles, check=check)
+        (cfg,) = _k_configs(cfg=cfg)
+        return is_vertex_k(cfg, n_circles, check=check)
     _check_static(n_circles, None)
     cfg = validate(cfg, n_circles) if check and is_concrete(cfg) else as_config(cfg, "cfg")
     return _node_point_jit(cfg, n_circles=int(n_circles))

@@ -17,7 +17,9 @@ r : Conf_k(Γ) → G and its deformation (:func:`~wedgejax.krobots.retract_k`,
 
 from __future__ import annotations
 
+import jax
 import jax.numpy as jnp
+import numpy as np
 
 from ._jit import is_concrete
 from ._space import (
@@ -43,11 +45,16 @@ def same_circle(cfg: Config) -> Bool[Array, "*batch"]:
     return (cfg.circle[..., 0] == cfg.circle[..., 1]) & (angle[..., 0] > 0) & (angle[..., 1] > 0)
 
 
-def _arms(cfg: Config) -> tuple[Array, Array, Array, Array, Array]:
+def _arms(cfg: Config, retracting: bool = False) -> tuple[Array, Array, Array, Array, Array]:
     """(α, β, λ, a_first, b_first): distances to v, scale factor, and which side each robot is on.
 
     ``a_first`` is True when robot A's distance is measured from θ = 0 upwards (θ_A = α), False
     when from θ = 1 downwards (θ_A = 1 − α); likewise ``b_first``.
+
+    ``retracting``: λ for r alone, which with one robot at v multiplies that robot's distance 0
+    and snaps the other robot to its pole, so λ carries no gradient there; its denominator is
+    then detached from the gradient, which keeps 0·(−½/denom²) out of the backward pass (NaN
+    when the other robot is so near v that denom² underflows). Values are unchanged.
     """
     ta, tb = cfg.angle[..., 0], cfg.angle[..., 1]
     same = same_circle(cfg)
@@ -59,6 +66,9 @@ def _arms(cfg: Config) -> tuple[Array, Array, Array, Array, Array]:
     alpha = jnp.where(same, alpha_same, alpha_diff)
     beta = jnp.where(same, beta_same, beta_diff)
     denom = jnp.where(same, alpha + beta, jnp.maximum(alpha, beta))
+    if retracting:
+        one_at_v = (alpha == 0) | (beta == 0)
+        denom = jnp.where(one_at_v, jax.lax.stop_gradient(denom), denom)
     # Valid configurations have denom > 0 (distances to v); at denom = 0, λ = 1 (no scaling).
     lam = safe_divide(0.5, denom, default=1.0)
     a_first = jnp.where(same, a_below, ta <= 0.5)
@@ -91,7 +101,7 @@ def retract_unchecked(cfg: Config) -> Config:
     own scaled distance. Angles stay in [0, 1) and a robot off v stays off v.
     """
     dtype = cfg.angle.dtype
-    alpha, beta, lam, a_first, b_first = _arms(cfg)
+    alpha, beta, lam, a_first, b_first = _arms(cfg, retracting=True)
     same = same_circle(cfg)
     a, b = alpha * lam, beta * lam
     # Different circles: the farther robot sits exactly at its pole.
@@ -122,13 +132,28 @@ def _formula(cfg: Config, n_circles: int | None, t=None) -> Config:
     return retract_k(cfg, n_circles) if t is None else homotopy_k(cfg, t, n_circles)
 
 
-def _checked(cfg, n_circles, check: bool):
-    """(config, status) of a public argument: validated eagerly, else converted."""
-    if check and is_concrete(cfg):
+def _checked(cfg, n_circles, check: bool, *others):
+    """(config, status) of a public argument: validated eagerly (when ``cfg`` and ``others``
+    are all concrete), else converted."""
+    if check and is_concrete(cfg, *others):
         cfg = validate(cfg, n_circles, "cfg")
     else:
         cfg = as_config(cfg, "cfg", robots=None)
     return cfg, status(cfg, n_circles)
+
+
+def _check_time(t) -> None:
+    """Eagerly: a ``ValueError`` for a homotopy time that is NaN or outside [0, 1]."""
+    if not is_concrete(t):
+        return
+    values = np.asarray(t)
+    bad = ~((values >= 0) & (values <= 1))                          # NaN fails both
+    if bad.any():
+        index = tuple(int(i) for i in np.argwhere(bad)[0])
+        where = f"t[{', '.join(map(str, index))}]" if index else "t"
+        more = f" ({int(bad.sum())} in total)" if bad.sum() > 1 else ""
+        raise ValueError(f"{where} must be in [0, 1] (the homotopy time: H_0 = id, H_1 = r), "
+                         f"got {float(values[index]):.6g}{more}")
 
 
 def _mask(out: Config, code) -> Config:
@@ -150,22 +175,27 @@ def homotopy(cfg: Config, t: Float[Array, "*batch"] | float, n_circles: int | No
         n_circles: number of circles for the circle-range check (``None``: circles ≥ 0;
             required for k ≠ 2).
         check: validate concrete input eagerly. With ``check=False`` nothing is validated or
-            masked: the formula is evaluated as it is, for any input.
+            masked: the formula is evaluated as it is, for any input and any ``t``.
 
     Returns:
         Config ``(*broadcast(batch, t), k)``; circle −1 and NaN angles for an invalid
-        configuration (under ``jit``, where nothing can raise).
+        configuration or a ``t`` that is NaN or outside [0, 1] (under ``jit``, where nothing
+        can raise).
 
     Raises:
         TypeError: not a Config, or a wrong dtype (eagerly).
-        ValueError: an invalid configuration (eagerly), naming the first bad batch index;
+        ValueError: an invalid configuration (eagerly), naming the first bad batch index; a
+            concrete ``t`` that is NaN or outside [0, 1], naming its first bad entry;
             ``n_circles`` missing for k ≠ 2.
     """
     _robots(cfg, n_circles)
     if not check:
         return _formula(cfg, n_circles, t)
-    cfg, code = _checked(cfg, n_circles, check)
+    _check_time(t)
+    cfg, code = _checked(cfg, n_circles, check, t)
     out = _formula(cfg, n_circles, t)
+    t_ok = (t >= 0) & (t <= 1)                                      # NaN fails both
+    code = jnp.where(t_ok, code, Status.ANGLE_RANGE)
     return _mask(out, jnp.broadcast_to(code, out.shape))
 
 

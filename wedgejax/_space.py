@@ -35,6 +35,7 @@ __all__ = [
     "validate",
     "robot_pairs",
     "count_robots",
+    "check_int32",
 ]
 
 
@@ -68,7 +69,9 @@ class Config:
     Every public function checks a Config argument the same way (:func:`as_config`): circles
     of any integer dtype, angles of a float dtype (float16/bfloat16 promoted to float32).
     Subnormal angles (below ~1e-38 in float32) are flushed to zero by XLA on CPU: they count as
-    the vertex.
+    the vertex. With 64-bit mode off, ``jax.jit`` narrows int64 arguments to int32 by wrapping
+    (2³² becomes 0) before any function sees them: inside a caller's ``jit`` such a circle
+    cannot be detected and is planned as the wrapped value; eagerly it is out of range.
     """
 
     circle: Circles
@@ -81,7 +84,8 @@ class Config:
         Args:
             circle: integers ``(*batch, k)`` (Python ints or an integer array of any width).
                 Values are range-checked before the conversion to int32, so that 2**32 stays
-                out of range instead of wrapping to circle 0.
+                out of range instead of wrapping to circle 0 (eagerly; under ``jit`` an int64
+                argument arrives narrowed already).
             angle: floats ``(*batch, k)``, fractions of a turn (Python numbers or a float
                 array; float16/bfloat16 are promoted).
             dtype: float dtype of the angles, at least 32 bits (default: JAX's default float).
@@ -317,6 +321,33 @@ def _int32_circles(circle):
         circle = lib.minimum(circle, _INT32_MAX) if circle.dtype.kind == "u" \
             else lib.clip(circle, -1, _INT32_MAX)
     return circle.astype(np.int32)
+
+
+def check_int32(x: Any, name: str) -> None:
+    """Eagerly: refuse integers that do not fit int32 before a ``jit`` boundary narrows them.
+
+    With 64-bit mode off ``jax.jit`` converts an int64 argument to int32 by wrapping (2³² to
+    0); a traced ``x`` has been converted already and is not checked.
+
+    Args:
+        x: an integer array-like (anything else is left to the caller's checks).
+        name: its name in messages.
+
+    Raises:
+        ValueError: naming the first entry outside [−2³¹, 2³¹ − 1].
+    """
+    if isinstance(x, jax.core.Tracer):
+        return
+    arr = _as_array(x)
+    if arr.dtype.kind not in "iu" or np.can_cast(arr.dtype, np.int32):
+        return
+    values = np.asarray(arr)
+    bad = (values < np.iinfo(np.int32).min) | (values > _INT32_MAX)
+    if bad.any():
+        index = tuple(int(i) for i in np.argwhere(bad)[0])
+        where = f"{name}[{', '.join(map(str, index))}]" if index else name
+        raise ValueError(f"{where} = {int(values[index])} does not fit in int32 (circles are "
+                         f"int32 in the kernels, where it would wrap around)")
 
 
 def as_float(x: Any, name: str, dtype: Any) -> Array:

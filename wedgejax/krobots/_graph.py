@@ -106,12 +106,26 @@ class Graph:
         return self.num_edges - self.num_vertices + self.num_components
 
 
+RANK_CAP = int(np.iinfo(np.int32).max)
+"""Entries of :func:`rank_tables` saturate here (2³¹ − 1): the entries that a ranking reads are
+at most the number of vertices (:data:`MAX_VERTICES`), the others need not be exact."""
+
+
 @functools.cache
 def rank_tables(n_circles: int, n_robots: int) -> tuple[np.ndarray, np.ndarray]:
-    """Factorials 0! … k! and binomials C(a, b), a < k + n, b < n, as int64 tables."""
-    fact = np.array([math.factorial(i) for i in range(n_robots + 1)], np.int64)
-    binom = np.array([[math.comb(a, b) for b in range(n_circles)]
-                      for a in range(n_robots + n_circles)], np.int64)
+    """Factorials 0! … k! and binomials C(a, b), a < k + n, b < n, as int64 tables, each
+    entry saturated at :data:`RANK_CAP`.
+
+    The colex rank of the circles' counts reads C(a, b) with a − b < k only, each term at most
+    the rank itself, below C(k + n − 1, n − 1) ≤ V; the permutation rank reads j! ≤ (k − 1)!
+    < V. So the saturated tables rank exactly, fit int32 (the JAX ranking) and never hold
+    the binomials beyond 2⁶³ of k + n ≥ 68.
+    """
+    fact = np.array([min(math.factorial(i), RANK_CAP) for i in range(n_robots + 1)], np.int64)
+    binom = np.zeros((n_robots + n_circles, n_circles), np.int64)
+    binom[:, 0] = 1
+    for a in range(1, n_robots + n_circles):          # Pascal's rule, saturating: exact below
+        binom[a, 1:] = np.minimum(binom[a - 1, :-1] + binom[a - 1, 1:], RANK_CAP)
     return fact, binom
 
 
@@ -150,8 +164,14 @@ def vertex_index(circle, angle, removed, n_circles: int, xp=np):
 
     Returns:
         int ``(*batch,)`` the id in :func:`graph` of the vertex of that type.
+
+    Raises:
+        ValueError: a graph with more than 2³¹ − 1 vertices (its ids do not fit int32).
     """
     n, k = n_circles, circle.shape[-1]
+    if count_vertices(n, k) > RANK_CAP:
+        raise ValueError(f"the graph of {k} robots on {n} circles has {count_vertices(n, k):,} "
+                         f"vertices: its vertex ids do not fit int32")
     fact, binom = rank_tables(n, k)
     fact, binom = xp.asarray(fact), xp.asarray(binom)
     if xp is not np:

@@ -261,8 +261,14 @@ def _evaluate(p: KPlan, t: Float[Array, "*batch K"]) -> Config:
 
     The sample at arc length s = t·L lies on the segment picked by one select per segment
     boundary (segments of length 0 are skipped), at the fraction (s − begin)/length of it.
+    The robots' steps are summed one by one, in robot order: XLA's reduction over a short
+    axis associates differently with the batch size, and a pair's path must not depend on
+    the batch (or chunk) it is planned in.
     """
-    lengths = jnp.sum(jnp.abs(p.end - p.start), -1)                    # (*b, S)
+    steps = jnp.abs(p.end - p.start)
+    lengths = steps[..., 0]                                            # (*b, S)
+    for i in range(1, steps.shape[-1]):
+        lengths = lengths + steps[..., i]
     cum_end = jnp.cumsum(lengths, -1)
     s = (t * cum_end[..., -1:])[..., None]                             # (*b, K, 1)
     num = p.circle.shape[-2]

@@ -35,6 +35,7 @@ the poles.
 
 from __future__ import annotations
 
+import jax
 import jax.numpy as jnp
 
 from .._space import Config, below_one, safe_divide, vertex_distance
@@ -80,6 +81,10 @@ def locate(cfg: Config, n_circles: int) -> tuple[Int[Array, "*batch"], Float[Arr
     d1 = jnp.take_along_axis(d, star[..., None], -1)[..., 0]
     is_star = jnp.arange(k, dtype=star.dtype) == star[..., None]
     d2 = jnp.min(jnp.where(is_star, jnp.inf, d), axis=-1)
+    # r* at v (d̃₁ = 0): d̃₁/d̃₂ = 0 has no gradient in d̃₂, so d̃₂ is detached there, which keeps
+    # 0·∞ out of the backward pass (NaN when another robot is so near v that d̃₂² underflows).
+    # Both branches hold d̃₂: the values, and the compiled forward computation, are unchanged.
+    d2 = jnp.where(d1 > 0, d2, jax.lax.stop_gradient(d2))
     s = jnp.minimum(1.0, jnp.maximum(d1, safe_divide(d1, d2, default=0.0)))
     circle_star = jnp.take_along_axis(cfg.circle, star[..., None], -1)
     theta_star = jnp.take_along_axis(cfg.angle, star[..., None], -1)[..., 0]

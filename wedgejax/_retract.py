@@ -27,6 +27,7 @@ from ._space import (
     as_config,
     below_one,
     count_robots,
+    entry_name,
     safe_divide,
     status,
     validate,
@@ -150,7 +151,7 @@ def _check_time(t) -> None:
     bad = ~((values >= 0) & (values <= 1))                          # NaN fails both
     if bad.any():
         index = tuple(int(i) for i in np.argwhere(bad)[0])
-        where = f"t[{', '.join(map(str, index))}]" if index else "t"
+        where = entry_name("t", index)
         more = f" ({int(bad.sum())} in total)" if bad.sum() > 1 else ""
         raise ValueError(f"{where} must be in [0, 1] (the homotopy time: H_0 = id, H_1 = r), "
                          f"got {float(values[index]):.6g}{more}")

@@ -36,6 +36,7 @@ __all__ = [
     "robot_pairs",
     "count_robots",
     "check_int32",
+    "entry_name",
 ]
 
 
@@ -323,6 +324,12 @@ def _int32_circles(circle):
     return circle.astype(np.int32)
 
 
+def entry_name(name: str, index: tuple[int, ...]) -> str:
+    """How a message names one entry of an argument: ``name[i, j]``, or ``name`` for a
+    scalar (``index == ()``)."""
+    return f"{name}[{', '.join(map(str, index))}]" if index else name
+
+
 def check_int32(x: Any, name: str) -> None:
     """Eagerly: refuse integers that do not fit int32 before a ``jit`` boundary narrows them.
 
@@ -345,9 +352,8 @@ def check_int32(x: Any, name: str) -> None:
     bad = (values < np.iinfo(np.int32).min) | (values > _INT32_MAX)
     if bad.any():
         index = tuple(int(i) for i in np.argwhere(bad)[0])
-        where = f"{name}[{', '.join(map(str, index))}]" if index else name
-        raise ValueError(f"{where} = {int(values[index])} does not fit in int32 (circles are "
-                         f"int32 in the kernels, where it would wrap around)")
+        raise ValueError(f"{entry_name(name, index)} = {int(values[index])} does not fit in "
+                         "int32 (circles are int32 in the kernels, where it would wrap around)")
 
 
 def as_float(x: Any, name: str, dtype: Any) -> Array:
@@ -609,7 +615,7 @@ def validate(cfg: Config, n_circles: int | None = 3, name: str = "cfg",
 
 
 def _invalid_message(cfg, raw_circle, codes, index, name, n_circles, count) -> str:
-    where = f"{name}[{', '.join(map(str, index))}]" if index else name
+    where = entry_name(name, index)
     code = int(codes[index])
     reason = Status(code).message
     circle, angle = raw_circle[index], np.asarray(cfg.angle)[index]

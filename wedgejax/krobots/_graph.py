@@ -169,9 +169,10 @@ def vertex_index(circle, angle, removed, n_circles: int, xp=np):
         ValueError: a graph with more than 2³¹ − 1 vertices (its ids do not fit int32).
     """
     n, k = n_circles, circle.shape[-1]
-    if count_vertices(n, k) > RANK_CAP:
-        raise ValueError(f"the graph of {k} robots on {n} circles has {count_vertices(n, k):,} "
-                         f"vertices: its vertex ids do not fit int32")
+    vertices = count_vertices(n, k)
+    if vertices > RANK_CAP:
+        raise ValueError(f"the graph of {k} robots on {n} circles has {vertices:,} vertices: "
+                         "its vertex ids do not fit int32")
     fact, binom = rank_tables(n, k)
     fact, binom = xp.asarray(fact), xp.asarray(binom)
     if xp is not np:

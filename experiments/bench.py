@@ -10,7 +10,7 @@ Measures, and writes to ``bench.json`` (machine, versions, date, load), ``bench.
 - ``plan_paths`` throughput (pairs/s) at N = 10⁴, 10⁵, 10⁶ and K = 33, 129, 513 samples:
   wedgejax float32, wedgejax float64 (a subprocess with ``JAX_ENABLE_X64=1``), the NumPy
   implementation, the pure-Python loop (10⁴ pairs); wedgejax and NumPy stream fixed chunks
-  of about 17 MB of output per array (:func:`wedgejax._planner.plan_paths_chunked`), and all
+  of about 17 MB of output per array (:func:`wedgejax.plan_paths_chunked`), and all
   are checked to give the same paths (max |Δθ| mod 1; circles equal where the robot is off v);
 - compile time of each public entry point (first call minus steady state, fresh process), and
   the time to the first plan of a fresh process with JAX's persistent compilation cache warm;
@@ -79,7 +79,7 @@ def _worker(task: str, arg: dict) -> dict:
     import jax.numpy as jnp
     import numpy as np
 
-    from wedgejax._planner import plan_paths_chunked
+    from wedgejax import plan_paths_chunked
     from wedgejax._space import Config
 
     if task == "float64":
@@ -104,7 +104,7 @@ def _worker(task: str, arg: dict) -> dict:
             jax.config.update("jax_persistent_cache_min_compile_time_secs", 0)
             jax.config.update("jax_persistent_cache_min_entry_size_bytes", 0)
         pairs = random_pairs(arg["pairs"])
-        from wedgejax._planner import plan_paths
+        from wedgejax import plan_paths
         start, goal = (Config(jnp.asarray(pairs[c]), jnp.asarray(pairs[a]))
                        for c, a in (("sc", "sa"), ("gc", "ga")))
         t0 = time.perf_counter()
@@ -228,7 +228,7 @@ def _compile_times(n: int, num_samples: int) -> dict:
     import jax
     import jax.numpy as jnp
 
-    from wedgejax import _planner
+    from wedgejax import planners as _planner
     from wedgejax._space import Config
 
     pairs = random_pairs(n)
@@ -310,7 +310,7 @@ def agreement(num_samples: int, wj_f64: Path, m_numpy: int, m_python: int) -> di
     import numpy_planner
     import python_planner
 
-    from wedgejax._planner import plan_paths
+    from wedgejax import plan_paths
     from wedgejax._space import Config
 
     pairs = random_pairs(m_numpy)

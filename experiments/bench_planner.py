@@ -4,7 +4,7 @@
                                         [--python-pairs 1000] [--chunk 16384]
 
 Times :func:`wedgejax.plan_paths` on N random pairs (uniform circles, uniform float32 angles)
-in chunks of fixed size (:func:`wedgejax._planner.plan_paths_chunked`: one compiled kernel,
+in chunks of fixed size (:func:`wedgejax.plan_paths_chunked`: one compiled kernel,
 memory bounded by one chunk), next to the NumPy implementation (``numpy_planner``, same
 chunking) and the pure-Python per-pair loop (``python_planner``) on a subsample whose time per
 pair is extrapolated to N (labelled as such). Prints pairs per second, compile time (first
@@ -34,7 +34,7 @@ import numpy as np  # noqa: E402
 import numpy_planner  # noqa: E402
 import python_planner  # noqa: E402
 
-from wedgejax._planner import plan_paths, plan_paths_chunked  # noqa: E402
+from wedgejax import plan_paths, plan_paths_chunked  # noqa: E402
 from wedgejax._space import Config  # noqa: E402
 
 RESULTS = ROOT / "experiments" / "results"

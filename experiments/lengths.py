@@ -30,7 +30,7 @@ from tqdm import tqdm
 from wedgejax import Status
 from wedgejax._differentiable import plan_length
 from wedgejax._optimal import discretization_bound, optimal_length
-from wedgejax._planner import plan, plan_paths
+from wedgejax import plan, plan_paths
 from wedgejax._refine import refine
 from wedgejax._space import Config, status
 

@@ -13,7 +13,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from wedgejax._network import network, routes
+from wedgejax._network import network
+from wedgejax._routes import routes
 
 __all__ = ["plan_paths", "plan_paths_chunks", "segments"]
 

@@ -26,7 +26,7 @@ import numpy as np
 import optax
 
 from wedgejax._differentiable import path_cost
-from wedgejax._planner import domain
+from wedgejax import domain
 from wedgejax._space import Config
 
 ROOT = Path(__file__).resolve().parents[1]

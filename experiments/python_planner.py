@@ -12,7 +12,8 @@ import functools
 import itertools
 import math
 
-from wedgejax._network import network, routes
+from wedgejax._network import network
+from wedgejax._routes import routes
 
 __all__ = ["plan_path", "plan_paths"]
 

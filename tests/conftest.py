@@ -29,7 +29,11 @@ TYPECHECK = os.environ.get("WEDGEJAX_TYPECHECK", "1") != "0"
 TYPECHECKED = (
     "wedgejax._space",
     "wedgejax._retract",
-    "wedgejax._planner",
+    "wedgejax._plan",
+    "wedgejax._routes",
+    "wedgejax.planners._network",
+    "wedgejax.planners._graph",
+    "wedgejax.planners._api",
     "wedgejax._geometry",
     "wedgejax._differentiable",
     "wedgejax._network",

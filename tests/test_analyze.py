@@ -19,7 +19,7 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from wedgejax._cli import main
-from wedgejax._planner import domain, is_node_point, plan_paths
+from wedgejax import domain, is_node_point, plan_paths
 from wedgejax._space import Config, collides, config_distance, status, vertex_distance
 from wedgejax.analysis import (
     AXIS_CIRCLES,

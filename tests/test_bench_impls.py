@@ -111,7 +111,7 @@ def test_python_planner_samples_the_readme_example_exactly():
 
 def test_chunked_stream_equals_plan_paths_even_when_chunks_are_kept():
     # The benchmark streams wedgejax through plan_paths_chunked (donated, reused buffers).
-    from wedgejax._planner import plan_paths_chunked
+    from wedgejax import plan_paths_chunked
 
     rng = np.random.default_rng(7)
     sc, gc = rng.integers(0, 3, (37, 2)), rng.integers(0, 3, (37, 2))

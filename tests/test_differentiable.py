@@ -8,7 +8,7 @@ from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
 from wedgejax._differentiable import path_cost, plan_length, time_at_unit_speed, travelled_length
-from wedgejax._planner import path_at, plan, plan_paths
+from wedgejax import path_at, plan, plan_paths
 from wedgejax._retract import retract, same_circle
 from wedgejax._space import Config, gamma_distance, separation, vertex_distance
 

@@ -11,10 +11,12 @@ import numpy as np
 import pytest
 
 import wedgejax as wj
-from wedgejax import _jit
-from wedgejax._planner import _plan_jit, _plan_paths_jit, _sample_jit
+from wedgejax import GraphPlanner, NetworkPlanner, Wedge, _jit
 from wedgejax._space import Config
 from wedgejax.analysis._model import domain_of, endpoint_kind, node_point
+from wedgejax.planners._api import _paths_jit, _plan_jit, _sample_jit
+
+ZIGZAG = NetworkPlanner(Wedge(3), "zigzag")
 
 
 def _pairs(n: int = 4096, seed: int = 0) -> tuple[Config, Config]:
@@ -49,39 +51,48 @@ def test_cpu_options_are_used_on_cpu() -> None:
 @pytest.mark.parametrize("num_samples", [33, pytest.param(129, marks=pytest.mark.slow)])
 def test_options_leave_paths_bitwise_equal(num_samples: int) -> None:
     start, goal = _pairs()
-    kw = dict(num_samples=num_samples, n_circles=3, route="zigzag")
-    tuned = _plan_paths_jit.jitted(start, goal, **kw)
-    plain = _plan_paths_jit.plain(start, goal, **kw)
+    kw = dict(num_samples=num_samples, planner=ZIGZAG)
+    tuned = _paths_jit.jitted(start, goal, **kw)[0]
+    plain = _paths_jit.plain(start, goal, **kw)[0]
     assert np.isnan(np.asarray(tuned.angle)[:2]).all()           # the failure value
     np.testing.assert_array_equal(np.asarray(tuned.circle), np.asarray(plain.circle))
     np.testing.assert_array_equal(np.asarray(tuned.angle), np.asarray(plain.angle))
-    p = _plan_jit(start, goal, n_circles=3, route="zigzag")
+    p = _plan_jit(start, goal, planner=ZIGZAG)
     np.testing.assert_array_equal(np.asarray(_sample_jit(p, num_samples=num_samples).angle),
                                   np.asarray(_sample_jit.plain(p, num_samples=num_samples).angle))
+
+
+def test_a_planner_without_cpu_options_runs_plain_jit() -> None:
+    """The options reassociate the graph planner's sums (its bits would change): it opts out."""
+    start, goal = wj.random_pairs(300, key=3, n_circles=3, n_robots=3)
+    planner = GraphPlanner(Wedge(3), 3)
+    assert not planner.cpu_options and ZIGZAG.cpu_options
+    plain = _paths_jit.plain(start, goal, num_samples=17, planner=planner)[0]
+    public = wj.plan_paths(start, goal, 17, planner=planner)
+    np.testing.assert_array_equal(np.asarray(public.circle), np.asarray(plain.circle))
+    np.testing.assert_array_equal(np.asarray(public.angle), np.asarray(plain.angle))
 
 
 def test_traced_calls_run_as_plain_jit() -> None:
     """Inside a user's jit the kernel is inlined (options only apply to a top-level jit)."""
     start, goal = _pairs(64)
-    kw = dict(num_samples=9, n_circles=3, route="zigzag")
-    inside = jax.jit(lambda s, g: _plan_paths_jit(s, g, **kw))(start, goal)
+    kw = dict(num_samples=9, planner=ZIGZAG)
+    inside = jax.jit(lambda s, g: _paths_jit(s, g, **kw)[0])(start, goal)
     np.testing.assert_array_equal(np.asarray(inside.angle),
-                                  np.asarray(_plan_paths_jit(start, goal, **kw).angle))
-    grads = jax.grad(lambda a: jnp.nansum(_plan_paths_jit(
-        Config(start.circle, a), goal, **kw).angle))(start.angle)
+                                  np.asarray(_paths_jit(start, goal, **kw)[0].angle))
+    grads = jax.grad(lambda a: jnp.nansum(_paths_jit(
+        Config(start.circle, a), goal, **kw)[0].angle))(start.angle)
     assert np.isfinite(np.asarray(grads)).all()
 
 
 def test_attributes_reach_the_jitted_function() -> None:
-    from wedgejax._planner import _plan_paths_impl
-
     start, goal = _pairs(8)
-    kw = dict(num_samples=5, n_circles=3, route="zigzag")
-    compiled = _plan_paths_jit.lower(start, goal, **kw).compile()
-    np.testing.assert_array_equal(np.asarray(compiled(start, goal).angle),
-                                  np.asarray(_plan_paths_jit(start, goal, **kw).angle))
-    assert _plan_paths_jit.__wrapped__ is _plan_paths_impl
-    assert _plan_paths_jit.__name__ == "_plan_paths_impl"
+    kw = dict(num_samples=5, planner=ZIGZAG)
+    compiled = _paths_jit.lower(start, goal, **kw).compile()
+    np.testing.assert_array_equal(np.asarray(compiled(start, goal)[0].angle),
+                                  np.asarray(_paths_jit(start, goal, **kw)[0].angle))
+    assert _paths_jit.__name__ == "_paths_jit"
+    assert callable(_paths_jit.__wrapped__)
 
 
 def test_unknown_option_falls_back(monkeypatch, fresh_options) -> None:

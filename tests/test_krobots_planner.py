@@ -143,7 +143,7 @@ def test_invalid_input_eagerly_and_inside_jit():
         plan_k(start[0], goal, 2)
     with pytest.raises(ValueError, match="robots"):
         plan_k(start, wj.Config.of([0, 1], [0.5, 0.5]), 3)
-    with pytest.raises(ValueError, match="floating"):
+    with pytest.raises(TypeError, match="start.angle must have a float dtype"):
         plan_k(wj.Config(start.circle, jnp.asarray([[1, 2, 3]] * 2)), goal, 3)
     p = jax.jit(lambda a, b: plan_k(a, b, 3))(start, goal)
     np.testing.assert_array_equal(p.status, [0, wj.Status.COLLISION])

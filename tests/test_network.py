@@ -10,7 +10,8 @@ import numpy as np
 import pytest
 
 import wedgejax as wj
-from wedgejax._network import classify, route_moves
+from wedgejax._network import classify
+from wedgejax._routes import route_moves
 
 
 def test_network_counts_for_three_circles():

@@ -7,7 +7,7 @@ import pytest
 
 from wedgejax._differentiable import plan_length, travelled_length
 from wedgejax._optimal import discretization_bound, grid, optimal_length, optimal_path
-from wedgejax._planner import plan, plan_paths
+from wedgejax import plan, plan_paths
 from wedgejax._refine import path_clearance, refine
 from wedgejax._space import Config, gamma_distance, status
 

@@ -118,7 +118,7 @@ def test_core_never_imports_rendering():
 def test_the_cycle_check_sees_lazy_imports():
     code = "def f():\n    import importlib\n    importlib.import_module('wedgejax._space')\n"
     tree = ast.parse(code)
-    assert _imports("wedgejax._planner", tree, set(_modules())) == {"wedgejax._space"}
+    assert _imports("wedgejax.planners._api", tree, set(_modules())) == {"wedgejax._space"}
 
 
 def test_library_functions_are_short():
@@ -150,7 +150,8 @@ def test_exports_agree_with_the_modules():
                     assert alias.name in package.__all__, f"{alias.name} not in __all__"
                     assert package._LAZY[alias.name] == where, alias.name
                     seen.add(alias.name)
-        assert set(package._LAZY) <= seen | {"krobots"}, set(package._LAZY) - seen
+        assert set(package._LAZY) <= seen | {"krobots", "planners", "tracks"}, \
+            set(package._LAZY) - seen
 
 
 def test_version_and_help_load_no_jax():

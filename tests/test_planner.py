@@ -173,7 +173,8 @@ def test_default_route_for_three_circles_is_the_zigzag():
     a = wj.plan_paths(start, goal)
     b = wj.plan_paths(start, goal, route="zigzag")
     np.testing.assert_array_equal(a.angle, b.angle)
-    assert wj.default_route(3) == "zigzag" and wj.default_route(4) == "shortest"
+    assert wj.default_route(3) == wj.ZigzagRoutes() and wj.default_route(4) == wj.ShortestRoutes()
+    assert wj.default_route(3).name == "zigzag" and str(wj.default_route(4)) == "shortest"
 
 
 @given(pairs_of)

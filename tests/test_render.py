@@ -14,7 +14,7 @@ from hypothesis import strategies as st
 from PIL import Image
 
 from wedgejax._network import CROSS, DIAGONAL, network
-from wedgejax._planner import FIRST, MAIN, PRELIMINARY, THIRD, plan, plan_paths
+from wedgejax import FIRST, MAIN, PRELIMINARY, THIRD, plan, plan_paths
 from wedgejax._space import Config
 from wedgejax.render import _geometry as geo
 from wedgejax.render._registry import EXTRA_FIGURES, FIGURES, figure_spec

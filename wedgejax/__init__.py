@@ -5,12 +5,13 @@ N ≃ ∨_b S¹ with b = 3n(n−1) + 1, so TC(X) = 3 for n ≥ 2. The planner re
 node, follows a fixed route (the paper's zigzag circle for n = 3) and reverses; it is continuous
 on each of three domains U', V', W'. The model and its conventions are written out in the
 documentation (``docs/model.md``). Every public function takes k robots, read from the last axis
-of its Configs ``(*batch, k)``: k = 2 is the paper's planner, any other k runs
-:mod:`wedgejax.krobots` (the graph G onto which Conf_k(Γ) retracts).
+of its Configs ``(*batch, k)``, and a planner (:mod:`wedgejax.planners`): by default the paper's
+:class:`NetworkPlanner` for two robots and the :class:`GraphPlanner` (the graph G onto which
+Conf_k(Γ) retracts, :mod:`wedgejax.krobots`) for any other k.
 
-Layout: space → retraction → network → planner → domains; the analyzer (:mod:`wedgejax.analysis`)
-treats the planner as a black box; drawing lives in :mod:`wedgejax.render`, which the core never
-imports.
+Layout: tracks → space → retraction → network and routes → planners → their front door; the
+analyzer (:mod:`wedgejax.analysis`) tests any planner as a black box; drawing lives in
+:mod:`wedgejax.render`, which the core never imports.
 """
 
 from importlib import metadata as _metadata
@@ -19,44 +20,27 @@ from typing import TYPE_CHECKING
 from ._lazy import attach
 
 if TYPE_CHECKING:  # the names as type checkers and the docs see them; imported lazily below
-    from . import krobots
+    from . import krobots, planners, tracks
     from ._allocator import keep_buffers_in_heap
     from ._differentiable import COSTS, path_cost, plan_length, time_at_unit_speed, travelled_length
     from ._explain import DOMAIN_NAMES, explain
     from ._geometry import is_regular, lift, path_clearance
     from ._homology import betti_numbers, topological_complexity
-    from ._network import (
-        CROSS,
-        DIAGONAL,
-        NODE,
+    from ._network import CROSS, DIAGONAL, NODE, Network, network
+    from ._optimal import discretization_bound, optimal_length, optimal_path
+    from ._plan import Plan
+    from ._refine import Refined, refine
+    from ._retract import homotopy, retract
+    from ._routes import (
         ROUTES,
-        Network,
         Route,
-        network,
+        RoutePolicy,
+        ShortestRoutes,
+        ZigzagRoutes,
+        default_route,
         route_moves,
         routes,
     )
-    from ._optimal import discretization_bound, optimal_length, optimal_path
-    from ._planner import (
-        FINAL,
-        FIRST,
-        MAIN,
-        PRELIMINARY,
-        STEP_NAMES,
-        THIRD,
-        Plan,
-        default_chunk,
-        default_route,
-        domain,
-        is_node_point,
-        path_at,
-        plan,
-        plan_paths,
-        plan_paths_chunked,
-        sample,
-    )
-    from ._refine import Refined, refine
-    from ._retract import homotopy, retract
     from ._space import (
         Config,
         collides,
@@ -69,6 +53,7 @@ if TYPE_CHECKING:  # the names as type checkers and the docs see them; imported 
         vertex_distance,
     )
     from ._status import Status
+    from ._steps import FINAL, FIRST, MAIN, PRELIMINARY, STEP_NAMES, THIRD
     from .analysis import (
         AnalysisResult,
         Directions,
@@ -82,7 +67,22 @@ if TYPE_CHECKING:  # the names as type checkers and the docs see them; imported 
         summarize,
         targeted_pairs,
     )
+    from .planners import (
+        AbstractPlanner,
+        GraphPlanner,
+        NetworkPlanner,
+        default_chunk,
+        default_planner,
+        domain,
+        is_node_point,
+        path_at,
+        plan,
+        plan_paths,
+        plan_paths_chunked,
+        sample,
+    )
     from .render import FIGURES, render_figures
+    from .tracks import Wedge
 
 try:  # the version is set once, in pyproject.toml, and read from the installed metadata
     __version__: str = _metadata.version("wedgejax")
@@ -91,6 +91,8 @@ except _metadata.PackageNotFoundError:  # a source tree that was never installed
 
 _LAZY: dict[str, str] = {
     "krobots": "wedgejax.krobots",
+    "planners": "wedgejax.planners",
+    "tracks": "wedgejax.tracks",
     "keep_buffers_in_heap": "wedgejax._allocator",
     "COSTS": "wedgejax._differentiable",
     "path_cost": "wedgejax._differentiable",
@@ -107,31 +109,39 @@ _LAZY: dict[str, str] = {
     "CROSS": "wedgejax._network",
     "DIAGONAL": "wedgejax._network",
     "NODE": "wedgejax._network",
-    "ROUTES": "wedgejax._network",
     "Network": "wedgejax._network",
-    "Route": "wedgejax._network",
     "network": "wedgejax._network",
-    "route_moves": "wedgejax._network",
-    "routes": "wedgejax._network",
+    "ROUTES": "wedgejax._routes",
+    "Route": "wedgejax._routes",
+    "RoutePolicy": "wedgejax._routes",
+    "ShortestRoutes": "wedgejax._routes",
+    "ZigzagRoutes": "wedgejax._routes",
+    "default_route": "wedgejax._routes",
+    "route_moves": "wedgejax._routes",
+    "routes": "wedgejax._routes",
     "discretization_bound": "wedgejax._optimal",
     "optimal_length": "wedgejax._optimal",
     "optimal_path": "wedgejax._optimal",
-    "FINAL": "wedgejax._planner",
-    "FIRST": "wedgejax._planner",
-    "MAIN": "wedgejax._planner",
-    "PRELIMINARY": "wedgejax._planner",
-    "STEP_NAMES": "wedgejax._planner",
-    "THIRD": "wedgejax._planner",
-    "Plan": "wedgejax._planner",
-    "default_chunk": "wedgejax._planner",
-    "default_route": "wedgejax._planner",
-    "domain": "wedgejax._planner",
-    "is_node_point": "wedgejax._planner",
-    "path_at": "wedgejax._planner",
-    "plan": "wedgejax._planner",
-    "plan_paths": "wedgejax._planner",
-    "plan_paths_chunked": "wedgejax._planner",
-    "sample": "wedgejax._planner",
+    "FINAL": "wedgejax._steps",
+    "FIRST": "wedgejax._steps",
+    "MAIN": "wedgejax._steps",
+    "PRELIMINARY": "wedgejax._steps",
+    "STEP_NAMES": "wedgejax._steps",
+    "THIRD": "wedgejax._steps",
+    "Plan": "wedgejax._plan",
+    "AbstractPlanner": "wedgejax.planners",
+    "NetworkPlanner": "wedgejax.planners",
+    "GraphPlanner": "wedgejax.planners",
+    "default_planner": "wedgejax.planners",
+    "default_chunk": "wedgejax.planners",
+    "domain": "wedgejax.planners",
+    "is_node_point": "wedgejax.planners",
+    "path_at": "wedgejax.planners",
+    "plan": "wedgejax.planners",
+    "plan_paths": "wedgejax.planners",
+    "plan_paths_chunked": "wedgejax.planners",
+    "sample": "wedgejax.planners",
+    "Wedge": "wedgejax.tracks",
     "Refined": "wedgejax._refine",
     "refine": "wedgejax._refine",
     "homotopy": "wedgejax._retract",
@@ -164,7 +174,9 @@ _LAZY: dict[str, str] = {
 
 
 __all__ = [
-    "krobots", "keep_buffers_in_heap",
+    "krobots", "planners", "tracks", "keep_buffers_in_heap",
+    "Wedge", "AbstractPlanner", "NetworkPlanner", "GraphPlanner", "default_planner",
+    "RoutePolicy", "ZigzagRoutes", "ShortestRoutes",
     "Config", "Status", "validate", "status", "collides", "separation", "vertex_distance",
     "gamma_distance", "config_distance", "linear_min_separation",
     "homotopy", "retract",

@@ -142,7 +142,7 @@ def _plan_domain_length():
     """The plan, its domain and its length as one compiled call: one trace and one load from
     the compilation cache in a fresh process, instead of one per function and per operation."""
     from ._jit import jit
-    from ._planner import domain, plan
+    from .planners import domain, plan
 
     def run(start, goal, n_circles: int, route: str | None):
         p = plan(start, goal, n_circles=n_circles, route=route, check=False)

@@ -15,21 +15,25 @@ divisions are double-where guarded), and invalid plans give NaN values (failure 
   takes max(|Δθ_A|, |Δθ_B|); summed over segments (plan) or pieces (sampled path).
 
 Each functional takes k robots: the sums and maxima run over all k robots (a
-:class:`~wedgejax.krobots.KPlan` or a Config ``(*batch, K, k)``).
+:class:`~wedgejax.Plan` of any planner, or a Config ``(*batch, K, k)``).
 """
 
 from __future__ import annotations
 
 import functools
+from typing import TYPE_CHECKING
 
 import jax
 import jax.numpy as jnp
 import numpy as np
 
-from ._planner import Plan, plan
+from ._plan import Plan
 from ._space import Config, check_int32, gamma_distance
 from ._types import Array, ArrayLike, Float, Scalar, no_type_check
-from .krobots._planner import KPlan
+
+if TYPE_CHECKING:
+    from ._routes import RoutePolicy
+    from .planners import AbstractPlanner
 
 __all__ = ["travelled_length", "plan_length", "time_at_unit_speed", "path_cost", "COSTS"]
 
@@ -56,12 +60,11 @@ def travelled_length(paths: Config) -> Scalar:
     return jnp.sum(_piece_lengths(paths), axis=(-2, -1))
 
 
-def plan_length(p: Plan | KPlan) -> Scalar:
+def plan_length(p: Plan) -> Scalar:
     """Exact travelled length of a plan, Σ_segments Σ_robots |Δθ| (|Δθ_A| + |Δθ_B| for two).
 
     Args:
-        p: plans of batch shape ``(*batch,)``: a :class:`~wedgejax.Plan` or a
-            :class:`~wedgejax.krobots.KPlan`.
+        p: plans of batch shape ``(*batch,)`` (:class:`~wedgejax.Plan`).
 
     Returns:
         float ``(*batch,)``; NaN for an invalid plan.
@@ -70,26 +73,26 @@ def plan_length(p: Plan | KPlan) -> Scalar:
 
 
 @no_type_check
-def time_at_unit_speed(x: Plan | KPlan | Config) -> Scalar:
+def time_at_unit_speed(x: Plan | Config) -> Scalar:
     """Duration at unit top speed: Σ max_robots |Δθ| over a plan's segments, or over a
     sampled path's pieces (geodesic distances on Γ).
 
     Args:
-        x: plans of batch shape ``(*batch,)`` (a Plan or a KPlan), or sample lists
+        x: plans of batch shape ``(*batch,)`` (a Plan), or sample lists
             ``(*batch, K, k)``.
 
     Returns:
         float ``(*batch,)``.
 
     Raises:
-        TypeError: neither a Plan, a KPlan nor a Config.
+        TypeError: neither a Plan nor a Config.
     """
-    if isinstance(x, Plan | KPlan):
+    if isinstance(x, Plan):
         steps = jnp.abs(x.end - x.start)
     elif isinstance(x, Config):
         steps = _piece_lengths(x)
     else:
-        raise TypeError(f"expected a Plan, a KPlan or a Config, got {type(x).__name__}")
+        raise TypeError(f"expected a Plan or a Config, got {type(x).__name__}")
     return jnp.sum(jnp.max(steps, axis=-1), axis=-1)
 
 
@@ -102,13 +105,14 @@ def _broadcast(circle, angle):
 
 
 def path_cost(start_angle: ArrayLike, goal_angle: ArrayLike, start_circle: ArrayLike,
-              goal_circle: ArrayLike, n_circles: int = 3, route: str | None = None,
-              cost: str = "length") -> Scalar:
+              goal_circle: ArrayLike, n_circles: int | None = None,
+              route: RoutePolicy | str | None = None, cost: str = "length", *,
+              planner: AbstractPlanner | None = None) -> Scalar:
     """Cost of the plan from (start_circle, start_angle) to (goal_circle, goal_angle).
 
     Angles first, so ``jax.value_and_grad(path_cost, argnums=(0, 1))`` differentiates with respect
     to both endpoints' angles ``(*batch, k)``; circles are integer ``(*batch, k)`` (no gradient).
-    k robots from the last axis (k ≠ 2: :func:`~wedgejax.krobots.plan_k`). Jit-compiled;
+    k robots from the last axis, planned as :func:`~wedgejax.plan` plans them. Jit-compiled;
     invalid pairs give NaN. Concrete circles are checked before the kernel's ``jit``, which
     would narrow int64 to int32 with 64-bit mode off; inside a caller's ``jit`` they arrive
     narrowed already (:class:`~wedgejax.Config`).
@@ -118,9 +122,10 @@ def path_cost(start_angle: ArrayLike, goal_angle: ArrayLike, start_circle: Array
         goal_angle: angles of P_f ``(*batch, k)``.
         start_circle: integer circles of P_i, broadcast against ``start_angle``.
         goal_circle: integer circles of P_f, broadcast against ``goal_angle``.
-        n_circles: number of circles (static).
-        route: route policy (static); two robots only.
+        n_circles: number of circles (static); default 3.
+        route: route policy of the default two-robot planner (static).
         cost: ``"length"`` (:func:`plan_length`) or ``"time"`` (:func:`time_at_unit_speed`).
+        planner: the planner (static); default :func:`~wedgejax.default_planner`.
 
     Returns:
         float ``(*batch,)``.
@@ -132,16 +137,19 @@ def path_cost(start_angle: ArrayLike, goal_angle: ArrayLike, start_circle: Array
     check_int32(start_circle, "start_circle")
     check_int32(goal_circle, "goal_circle")
     return _path_cost_jit(start_angle, goal_angle, start_circle, goal_circle,
-                          n_circles=n_circles, route=route, cost=cost)
+                          n_circles=n_circles, route=route, cost=cost, planner=planner)
 
 
-@functools.partial(jax.jit, static_argnames=("n_circles", "route", "cost"))
-def _path_cost_jit(start_angle, goal_angle, start_circle, goal_circle, n_circles, route, cost):
+@functools.partial(jax.jit, static_argnames=("n_circles", "route", "cost", "planner"))
+def _path_cost_jit(start_angle, goal_angle, start_circle, goal_circle, n_circles, route, cost,
+                   planner):
     """:func:`path_cost` as one kernel."""
     if cost not in COSTS:
         raise ValueError(f"cost must be one of {COSTS}, got {cost!r}")
     dtype = jnp.result_type(start_angle, goal_angle, float)
     start = Config.of(_broadcast(start_circle, start_angle), start_angle, dtype)
     goal = Config.of(_broadcast(goal_circle, goal_angle), goal_angle, dtype)
-    p = plan(start, goal, n_circles=n_circles, route=route)
+    from .planners import plan
+
+    p = plan(start, goal, n_circles=n_circles, route=route, planner=planner)
     return plan_length(p) if cost == "length" else time_at_unit_speed(p)

@@ -1,8 +1,9 @@
 """The plan in words, as in the paper's algorithm in the physical space (paper s.6.2).
 
 Circles are numbered from 1 and angles are fractions of a turn, printed with 6 significant
-digits, or more where 6 would make a move's two ends read alike. A k-robot plan
-(:class:`~wedgejax.krobots.KPlan`) is worded by :func:`~wedgejax.krobots.explain_k`.
+digits, or more where 6 would make a move's two ends read alike. Each planner words its own
+plans (:meth:`~wedgejax.AbstractPlanner.explain`): the paper's planner here
+(:func:`explain_network`), the graph planner by :func:`~wedgejax.krobots.explain_k`.
 """
 
 from __future__ import annotations
@@ -10,13 +11,11 @@ from __future__ import annotations
 import numpy as np
 
 from ._network import network
-from ._planner import Plan
+from ._plan import Plan
 from ._status import Status, message
 from ._steps import DOMAIN_NAMES, STEP_NAMES, describe_point
-from .krobots._explain import explain_k
-from .krobots._planner import KPlan
 
-__all__ = ["explain", "describe_point", "DOMAIN_NAMES"]
+__all__ = ["explain", "explain_network", "describe_point", "DOMAIN_NAMES"]
 
 STATE_NAMES = ("a node", "a cross state", "a diagonal state")
 
@@ -42,34 +41,37 @@ def _move(step: int, circle, start, end) -> str | None:
     return f"{STEP_NAMES[step]} step: " + " while ".join(parts) if parts else None
 
 
-def explain(p: Plan | KPlan) -> list[str]:
-    """One sentence per moving segment of a single (unbatched) plan, numbered by step.
+def explain(p: Plan) -> list[str]:
+    """The plan in words: one sentence per moving segment of a single (unbatched) plan.
 
-    For n ≥ 2 a first line names the states of r(P_i), r(P_f) and their chain nodes. A plan
-    in which nothing moves ends with the line "the robots stay where they are (P_i = P_f)".
-    A k-robot plan is :func:`~wedgejax.krobots.explain_k`: a first line with its domain and
-    the vertices u_i, u_f of G, then every robot's move, numbered, step by step.
+    The planner that made the plan words it (:meth:`~wedgejax.AbstractPlanner.explain`).
+    The paper's planner (:func:`explain_network`) first names, for n ≥ 2, the states of r(P_i),
+    r(P_f) and their chain nodes; the graph planner (:func:`~wedgejax.krobots.explain_k`)
+    first names the domain and the vertices u_i, u_f of G, then numbers every move. A plan in
+    which nothing moves ends with the line "the robots stay where they are (P_i = P_f)".
 
     Args:
-        p: a :class:`Plan` or a :class:`~wedgejax.krobots.KPlan` of batch shape ``()``.
+        p: a :class:`Plan` of batch shape ``()`` (index a batch first: ``plan(s, g)[i]``).
 
     Returns:
         The sentences, circles numbered from 1, robots lettered A, B, C, ….
 
     Raises:
-        TypeError: ``p`` is neither a Plan nor a KPlan.
+        TypeError: ``p`` is not a Plan.
         ValueError: a batched plan, or an invalid one (its status message).
     """
-    if isinstance(p, KPlan):
-        return explain_k(p)
     if not isinstance(p, Plan):
-        raise TypeError(f"explain takes a wedgejax.Plan or a wedgejax.krobots.KPlan, got "
-                        f"{type(p).__name__}")
+        raise TypeError(f"explain takes a wedgejax.Plan, got {type(p).__name__}")
     if p.shape:
         raise ValueError(f"explain takes a single plan; index the batch first (shape {p.shape})")
     code = int(p.status)
     if code != Status.OK:
         raise ValueError(f"invalid plan: {message(code)}")
+    return p.planner.explain(p)
+
+
+def explain_network(p: Plan) -> list[str]:
+    """The words of an unbatched, valid plan of the paper's planner (:func:`explain`)."""
     circle, start, end = np.asarray(p.circle), np.asarray(p.start), np.asarray(p.end)
     step = np.asarray(p.step)
     lines = []

@@ -1,4 +1,4 @@
-"""The network N ⊂ X, its nodes, circles and semicircle edges, and node-to-node routes.
+"""The network N ⊂ X: its nodes, circles and semicircle edges, and the states of r(P) on it.
 
 N = {different circles, at least one robot at a pole} ∪ {same circle, antipodal}. Everything is
 built from ``n`` as data (NumPy, at trace time), so the planner works for a wedge of any number
@@ -12,10 +12,8 @@ of circles:
   between ``JB(k)`` (θ_A = 0) and ``JA(k)`` (θ_A = ½).
 
 Every edge is stored in its counterclockwise orientation (the moving robots' θ increase); a
-*move* is an edge traversed forwards (ccw) or backwards. Routes are fixed node-to-node move lists,
-so the path between two nodes depends on the pair of nodes alone — what continuity on each
-domain U', V', W' of the paper's planner needs. They are computed in closed form per pair of
-nodes (:func:`route_moves`), so the planner needs no table whose size grows with n.
+*move* is an edge traversed forwards (ccw) or backwards. The routes between nodes are strategies
+of their own (:mod:`wedgejax._routes`).
 """
 
 from __future__ import annotations
@@ -25,14 +23,7 @@ import functools
 
 import numpy as np
 
-__all__ = ["Network", "network", "Route", "routes", "route_moves", "ROUTES", "NODE", "CROSS",
-           "DIAGONAL"]
-
-ROUTES = ("zigzag", "shortest")
-"""Route policies: ``"zigzag"`` follows the paper's zigzag circle (n = 3; for other n, where no
-zigzag circle through every node exists, the shortest routes that use counterclockwise moves
-only); ``"shortest"`` takes the shortest travelled length in N. Ties are broken by the smallest
-sequence of move ids, so each route is a fixed function of its two nodes."""
+__all__ = ["Network", "network", "classify", "NODE", "CROSS", "DIAGONAL"]
 
 
 @dataclasses.dataclass(frozen=True, eq=False)
@@ -285,215 +276,6 @@ def _with_edges(proto: Network) -> Network:
         edge_end=np.array([r[4] for r in rows], float).reshape(-1, 2),
         edge_nodes=np.array([r[5] for r in rows], np.int32).reshape(-1, 2),
         edge_length=np.array([abs(r[4][0] - r[3][0]) + abs(r[4][1] - r[3][1]) for r in rows]))
-
-
-@dataclasses.dataclass(frozen=True, eq=False)
-class Route:
-    """A fixed node-to-node route table.
-
-    Attributes:
-        policy: the route policy (one of :data:`ROUTES`).
-        moves: int ``(M, M, L)`` move ids from node i to node f, padded with "stay at f".
-        num_moves: int ``(M, M)`` number of real moves of each route.
-        length: float ``(M, M)`` travelled length of each route.
-    """
-
-    policy: str
-    moves: np.ndarray
-    num_moves: np.ndarray
-    length: np.ndarray
-
-    @property
-    def max_moves(self) -> int:
-        """Width L of the table: the most moves of any route (at least 1)."""
-        return self.moves.shape[-1]
-
-
-def _namespace(*arrays):
-    """jax.numpy when any argument is a JAX array or tracer, NumPy otherwise."""
-    import jax
-    import jax.numpy as jnp
-
-    return jnp if any(isinstance(x, jax.Array) for x in arrays) else np
-
-
-def _max_moves(n: int, policy: str) -> int:
-    """Width L of the route table: the most moves of any route of ``policy``."""
-    if policy == "zigzag" and n == 3:
-        return 11                       # all the way round the zigzag circle but one move
-    return {1: 1, 2: 3}.get(n, 4)        # length ≤ 2: at most four semicircles of length ½
-
-
-def _next_hops(xp, here, goal, n: int, policy: str):
-    """One step of the route from node ``here`` to node ``goal``: ``(move, next node)``.
-
-    The route of least travelled length whose move ids form the smallest sequence takes, at
-    each node, the smallest move id that stays on a shortest route to ``goal``. Distances on N
-    (in halves): a semicircle of a border circle is 1, one of D(k) is 2; JA(k) is 2 from every
-    JB, 4 from every other JA and 3 from every CC(i, ·) with i ≠ k (through JB of its B
-    circle), and symmetrically for JB; CC(i, j) is 3 from JA(k ≠ i) and JB(k ≠ j), 2 from
-    CC(i, ·) and CC(·, j) and 4 from the other cross centres. So the first move depends only on
-    the kinds of the two nodes and on which of their circles agree. Move ids are those of
-    :meth:`Network.move_table`: from JA(k) the border moves come first, by ascending circle of
-    B, then D(k) (JB(k) alike, by the circle of A); from CC(i, j) the move to JA(i) comes
-    before the one to JB(j). Where two semicircles join the same two nodes the smaller allowed
-    id is taken: for CC → JA, CC → JB and JA(k) → JB(k) the backward move along the first
-    semicircle (1 mod 4), or with counterclockwise moves only (``"zigzag"``) the forward move
-    along the second (2 mod 4).
-    """
-    p = n * (n - 1)
-    back = 1 if policy == "shortest" else 2        # move id of a return to a j-point, mod 4
-    here_cc, goal_cc = here - 2 * n, goal - 2 * n
-    row, col = here_cc // max(n - 1, 1), here_cc % max(n - 1, 1)
-    x, y = row, col + (col >= row).astype(np.int32)    # CC(x, y) at ``here``
-    g_row, g_col = goal_cc // max(n - 1, 1), goal_cc % max(n - 1, 1)
-    gx = xp.where(goal < n, goal, g_row)           # circle of A at ``goal`` (JA, CC)
-    gy = xp.where(goal < 2 * n, goal - n, g_col + (g_col >= g_row).astype(np.int32))  # of B
-    k = xp.where(here < n, here, here - n)         # the circle of a j-point ``here``
-    other = (k == 0).astype(np.int32)              # the smallest circle but k
-
-    def cc(i, j):                                  # CC(i, j) - 2n, for i != j
-        return i * (n - 1) + j - (j > i).astype(np.int32)
-
-    # From JA(k): B enters circle y (to reach CC(·, y) or JB(y)), or the smallest other circle
-    # (to reach another JA); where y = k, A leaves through D(k) instead.
-    j = xp.where(goal < n, other, gy)
-    from_ja = xp.where(j == k, 8 * p + 4 * k + back, 4 * cc(k, j))
-    to_ja = xp.where(j == k, n + k, 2 * n + cc(k, j))
-    # From JB(k), symmetrically for A.
-    i = xp.where((goal >= n) & (goal < 2 * n), other, gx)
-    from_jb = xp.where(i == k, 8 * p + 4 * k, 4 * p + 4 * cc(i, k))
-    to_jb = xp.where(i == k, k, 2 * n + cc(i, k))
-    # From CC(x, y): B returns to v (to JB(y)) for JB(y), for a JA(i) with i != x and for a
-    # CC(·, y); A returns (to JA(x)) otherwise.
-    to_b = (goal == n + y) | ((goal < n) & (gx != x)) | ((goal >= 2 * n) & (gy == y))
-    from_cc = to_b.astype(np.int32) * (4 * p) + 4 * cc(x, y) + back
-    to_cc = xp.where(to_b, n + y, x)
-    move = xp.where(here < n, from_ja, xp.where(here < 2 * n, from_jb, from_cc))
-    step = xp.where(here < n, to_ja, xp.where(here < 2 * n, to_jb, to_cc))
-    stay = here == goal
-    return xp.where(stay, 8 * p + 4 * n + goal, move), xp.where(stay, goal, step)
-
-
-def _zigzag_moves(xp, node_i, node_f, net: Network):
-    """Routes along the zigzag circle: ``(*batch, M - 1)`` moves, padded with stays."""
-    cycle = net.zigzag_cycle()
-    if cycle is None:
-        raise ValueError(f"the zigzag rule does not close into one cycle for n = {net.n}")
-    m = net.num_nodes
-    hops = np.array([net.edge_between(cycle[k], cycle[(k + 1) % m], ccw_only=True)
-                     for k in range(m)], np.int32)
-    where = np.argsort(np.array(cycle)).astype(np.int32)        # position of each node
-    pos_i, pos_f = xp.asarray(where)[node_i], xp.asarray(where)[node_f]
-    steps = (pos_f - pos_i) % m
-    k = xp.arange(m - 1, dtype=np.int32)
-    hop = xp.asarray(hops)[(pos_i[..., None] + k) % m]
-    return xp.where(k < steps[..., None], hop, 2 * net.num_edges + node_f[..., None])
-
-
-def route_moves(node_i, node_f, n_circles: int, policy: str = "zigzag"):
-    """The moves of the routes of ``policy`` from nodes ``node_i`` to nodes ``node_f``.
-
-    ``"shortest"`` (and ``"zigzag"`` for n ≠ 3, with ccw moves only) takes the route of least
-    travelled length; of several such routes the one whose move ids, read in order, form the
-    smallest sequence. ``"zigzag"`` for n = 3 follows the zigzag circle from node_i to node_f.
-    Computed elementwise in closed form (no table), with NumPy for NumPy input and inside
-    ``jit`` for JAX input.
-
-    Args:
-        node_i, node_f: integer node indices of :func:`network` ``(n_circles)``; their batch
-            shapes broadcast together.
-        n_circles: number of circles (static).
-        policy: one of :data:`ROUTES`.
-
-    Returns:
-        int32 ``(*batch, L)`` move ids (:meth:`Network.move_table`), the route followed by
-        "stay at node_f" moves; ``L`` is :attr:`Route.max_moves`. A node outside
-        ``[0, num_nodes)`` gives moves −1 (traced input) or raises (concrete input).
-
-    Raises:
-        ValueError: unknown policy, bad ``n_circles``, or a concrete node index out of range.
-        TypeError: node indices that are not integers.
-    """
-    net = network(n_circles)
-    if policy not in ROUTES:
-        raise ValueError(f"route must be one of {ROUTES}, got {policy!r}")
-    xp = _namespace(node_i, node_f)
-    node_i, node_f = xp.asarray(node_i), xp.asarray(node_f)
-    for name, x in (("node_i", node_i), ("node_f", node_f)):
-        if not np.issubdtype(x.dtype, np.integer):
-            raise TypeError(f"{name} must hold integer node indices, got dtype {x.dtype}")
-        if xp is np and x.size and not ((x >= 0) & (x < net.num_nodes)).all():
-            bad = tuple(np.argwhere((x < 0) | (x >= net.num_nodes))[0].tolist())
-            where = f"[{', '.join(map(str, bad))}]" if bad else ""
-            raise ValueError(f"{name}{where} = {x[bad]} is not a node index in "
-                             f"[0, {net.num_nodes})")
-    shape = xp.broadcast_shapes(node_i.shape, node_f.shape)
-    here = xp.broadcast_to(node_i, shape).astype(np.int32)
-    goal = xp.broadcast_to(node_f, shape).astype(np.int32)
-    if policy == "zigzag" and net.zigzag_cycle() is not None:
-        moves = _zigzag_moves(xp, here, goal, net)
-    else:
-        steps = []
-        for _ in range(_max_moves(net.n, policy)):
-            move, here = _next_hops(xp, here, goal, net.n, policy)
-            steps.append(move)
-        moves = xp.stack(steps, -1)
-    ok = (node_i >= 0) & (node_i < net.num_nodes) & (node_f >= 0) & (node_f < net.num_nodes)
-    return xp.where(xp.broadcast_to(ok, shape)[..., None], moves, -1).astype(np.int32)
-
-
-def _table_rows(sources, n: int, policy: str):
-    """Rows of the route table: moves, number of moves and twice the length of each route."""
-    net = network(n)
-    xp = _namespace(sources)
-    moves = route_moves(sources[:, None], xp.arange(net.num_nodes, dtype=np.int32), n, policy)
-    twice = np.concatenate([np.repeat(2 * net.edge_length, 2), np.zeros(net.num_nodes)])
-    counts = (moves < 2 * net.num_edges).sum(-1, dtype=np.int32)
-    return moves, counts, xp.asarray(twice.astype(np.int32))[moves].sum(-1, dtype=np.int32)
-
-
-@functools.cache
-def _compiled_rows(n: int, policy: str):
-    """:func:`_table_rows`, compiled (for large tables)."""
-    import jax
-
-    return jax.jit(functools.partial(_table_rows, n=n, policy=policy))
-
-
-@functools.cache
-def routes(n_circles: int, policy: str = "zigzag") -> Route:
-    """The route table of ``policy`` between every two nodes (cached).
-
-    The table holds :func:`route_moves` for all ``M²`` pairs of nodes, so its size grows as
-    n⁴; the planner does not build it, it evaluates :func:`route_moves` per pair.
-
-    Args:
-        n_circles: number of circles of the wedge, ≥ 1.
-        policy: one of :data:`ROUTES`.
-
-    Returns:
-        The :class:`Route` with ``moves`` int32 ``(M, M, L)``, ``num_moves`` int32 ``(M, M)``
-        and ``length`` float ``(M, M)``.
-
-    Raises:
-        ValueError: unknown policy or bad ``n_circles``.
-    """
-    if policy not in ROUTES:
-        raise ValueError(f"route must be one of {ROUTES}, got {policy!r}")
-    net = network(n_circles)
-    m = net.num_nodes
-    moves = np.empty((m, m, _max_moves(net.n, policy)), np.int32)
-    counts, lengths = np.empty((m, m), np.int32), np.empty((m, m))
-    big = m * m > 1 << 20                           # large tables: a compiled row kernel
-    rows = max(1, (1 << (20 if big else 14)) // m)
-    for lo in range(0, m, rows):
-        sources = np.arange(lo, lo + rows, dtype=np.int32) % m      # the last block wraps
-        block = _compiled_rows(net.n, policy)(sources) if big else \
-            _table_rows(sources, net.n, policy)
-        moves[lo:lo + rows], counts[lo:lo + rows], twice = (np.asarray(x)[:m - lo] for x in block)
-        lengths[lo:lo + rows] = twice * 0.5           # lengths are multiples of ½: exact
-    return Route(policy, moves, counts, lengths)
 
 
 # -- classification of r(P) (traced) -------------------------------------------------------------

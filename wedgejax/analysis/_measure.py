@@ -10,10 +10,10 @@ from typing import Any, cast
 import jax.numpy as jnp
 import numpy as np
 
-from .._planner import plan_paths
 from .._space import Config
 from .._types import Array, Float
-from ..krobots import plan_paths_k
+from ..planners import default_planner, plan_paths
+from ..tracks import Wedge
 from ._directions import Directions
 from ._model import robots_of
 from ._options import DELTAS, NUM_SAMPLES, AnalysisOptions
@@ -30,8 +30,8 @@ PathsFn = Callable[[Config, Config], Config]
 @functools.cache
 def default_paths_fn(num_samples: int = NUM_SAMPLES, n_circles: int = 3, n_robots: int = 2
                      ) -> PathsFn:
-    """The library's planner as a ``paths_fn``, without checks: for two robots the paper's
-    planner :func:`~wedgejax.plan_paths`, for any other k :func:`~wedgejax.krobots.plan_paths_k`.
+    """The library's default planner (:func:`~wedgejax.default_planner`) as a ``paths_fn``:
+    :func:`~wedgejax.plan_paths` without checks.
 
     Cached, so repeated analyses reuse one compiled kernel.
 
@@ -43,11 +43,8 @@ def default_paths_fn(num_samples: int = NUM_SAMPLES, n_circles: int = 3, n_robot
     Returns:
         ``paths_fn(start, goal) → Config (N, K, k)``.
     """
-    if n_robots == 2:
-        return functools.partial(plan_paths, num_samples=num_samples, n_circles=n_circles,
-                                 route=None, check=False)
-    return functools.partial(plan_paths_k, num_samples=num_samples, n_circles=n_circles,
-                             check=False)
+    planner = default_planner(Wedge(n_circles), n_robots)
+    return functools.partial(plan_paths, num_samples=num_samples, planner=planner, check=False)
 
 
 def _flat(start: Config, goal: Config) -> tuple[Config, Config, tuple[int, ...]]:

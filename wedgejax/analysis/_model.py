@@ -17,10 +17,10 @@ import jax.numpy as jnp
 import numpy as np
 
 from .._jit import eager_jit
-from .._planner import domain, is_node_point
 from .._space import Config, status
 from .._types import Array, Int
 from ..krobots import format_k, locate, parse_k, status_k
+from ..planners import domain, is_node_point
 from ._options import CROSS_CENTER, GENERIC, JPOINT
 
 __all__ = ["robots_of", "status_of", "node_point", "endpoint_kind", "domain_of", "tie",

@@ -5,10 +5,11 @@ Conf_k(Γ) deformation-retracts onto a graph G (:func:`graph`, :func:`retract_k`
 independently) and TC = 3 for n ≥ 2. The planner (:func:`plan_k`) retracts to G, moves to a
 vertex, follows a fixed route and reverses: continuous on three domains U', V', W'.
 
-The top-level functions of :mod:`wedgejax` (``plan``, ``retract``, ``explain``, …) take k robots
-and call these for k ≠ 2.
+The planner is :class:`wedgejax.GraphPlanner`, the default of :func:`wedgejax.plan` for k ≠ 2;
+``plan_k`` and the other ``*_k`` functions run it for every k, two robots included.
 """
 
+from ._api import KPlan, domain_k, is_vertex_k, path_at_k, plan_k, plan_paths_k, sample_k
 from ._config import CYCLIC_ORDER, format_k, parse_k, status_k, validate_k
 from ._explain import describe_vertex, explain_k
 from ._graph import Graph, count_edges, count_vertices, graph, vertex_index
@@ -19,7 +20,6 @@ from ._homology import (
     topological_complexity,
     wedge_euler_characteristic,
 )
-from ._planner import KPlan, domain_k, is_vertex_k, path_at_k, plan_k, plan_paths_k, sample_k
 from ._retract import homotopy_k, locate, normalized_distance, retract_k
 from ._routes import ROUTE_TABLE_MAX_VERTICES, Routes, route_tables
 

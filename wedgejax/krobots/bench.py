@@ -13,7 +13,9 @@ import jax
 import numpy as np
 
 from .._space import Config
-from ._planner import _plan_paths_jit
+from ..planners import GraphPlanner
+from ..planners._api import _paths_jit
+from ..tracks import Wedge
 
 
 def random_pairs(n_circles: int, n_robots: int, size: int, seed: int = 0):
@@ -42,9 +44,9 @@ def bench(n_circles: int = 3, n_robots: int = 3, pairs: int = 100_000, samples: 
     """
     start, goal = random_pairs(n_circles, n_robots, pairs)
     start, goal = jax.device_put((start, goal))
-    kwargs = {"num_samples": samples, "n_circles": n_circles}
+    kwargs = {"num_samples": samples, "planner": GraphPlanner(Wedge(n_circles), n_robots)}
     t0 = time.perf_counter()
-    compiled = _plan_paths_jit.lower(start, goal, **kwargs).compile()
+    compiled = _paths_jit.lower(start, goal, **kwargs).compile()
     compile_s = time.perf_counter() - t0
     best = float("inf")
     for _ in range(repeats):

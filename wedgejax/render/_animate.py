@@ -14,7 +14,7 @@ from typing import Any
 
 import numpy as np
 
-from .._planner import MAIN, STEP_NAMES
+from .._steps import MAIN, STEP_NAMES
 from . import _draw as draw
 from . import _geometry as geo
 from ._scene import K_SAMPLE_PAIR, SAMPLE_PAIR, k_sample_case, sample_case, steps_at
@@ -77,7 +77,7 @@ class PlanFrames:
 def plan_frames(pair: tuple[str, str] = SAMPLE_PAIR, frames: int = 80, dpi: int = 88
                 ) -> PlanFrames:
     """The frames of :func:`animate_plan` (see :class:`PlanFrames`)."""
-    from .._planner import plan_paths
+    from ..planners import plan_paths
 
     case = sample_case(pair)
     samples = plan_paths(case.start, case.goal, num_samples=frames)

@@ -861,7 +861,7 @@ def fig31_zigzag_gamma(fig: Figure) -> str:
 # -- s.6.3: the sample case ------------------------------------------------------------------------
 
 def _full_path(num: int = 401) -> tuple[np.ndarray, np.ndarray]:
-    from .._planner import plan_paths
+    from ..planners import plan_paths
 
     case = sample_case()
     c = plan_paths(case.start, case.goal, num_samples=num)

@@ -14,9 +14,8 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 if TYPE_CHECKING:
-    from .._planner import Plan
+    from .._plan import Plan
     from .._space import Config
-    from ..krobots import KPlan
 
 __all__ = [
     "SAMPLE_PAIR", "SampleCase", "sample_case", "segment_samples", "traces", "grid_configs",
@@ -70,12 +69,12 @@ class SampleCase:
 @functools.cache
 def sample_case(pair: tuple[str, str] = SAMPLE_PAIR) -> SampleCase:
     """Plan the sample pair (cached)."""
-    from .._planner import Plan, plan
     from .._space import Config
+    from ..planners import plan
 
     start, goal = Config.parse(pair[0]), Config.parse(pair[1])
     p = plan(start, goal)
-    if not isinstance(p, Plan):
+    if p.robots != 2:
         raise ValueError(f"the sample case plans two robots, got {pair}")
     return SampleCase(start, goal, p, np.asarray(p.circle), np.asarray(p.start, float),
                       np.asarray(p.end, float), np.asarray(p.step),
@@ -116,14 +115,14 @@ class KSampleCase:
 
     Attributes:
         start, goal: the configurations P_i, P_f (shape ``(k,)``).
-        plan: the :class:`~wedgejax.krobots.KPlan`.
+        plan: the :class:`~wedgejax.Plan`.
         step: ``(S,)`` the algorithm step of each segment.
         t_edges: ``(S + 1,)`` the path parameter t at the segment boundaries (by length).
     """
 
     start: Config
     goal: Config
-    plan: KPlan
+    plan: Plan
     step: np.ndarray
     t_edges: np.ndarray
 
@@ -153,7 +152,7 @@ def segment_samples(case: SampleCase, k: int, num: int = 48, reverse: bool = Fal
     import jax
     import jax.numpy as jnp
 
-    from .._planner import path_at
+    from ..planners import path_at
 
     t = np.linspace(case.t_edges[k], case.t_edges[k + 1], num)
     if reverse:

@@ -1,0 +1,35 @@
+"""Planners: the interface every planner implements, the planners, and the functions that run them.
+
+- :class:`AbstractPlanner`: a planner of k robots on a track (its ``plan``, ``domain``,
+  ``may_jump`` …), a frozen, hashable object that ``jit`` takes as static;
+- :class:`NetworkPlanner`: the paper's planner for two robots through the network N, with a
+  route policy (:class:`~wedgejax.ZigzagRoutes`, :class:`~wedgejax.ShortestRoutes`);
+- :class:`GraphPlanner`: k robots through the graph G (any k ≥ 1);
+- :func:`default_planner`: the planner a call uses when it names none;
+- :func:`plan`, :func:`plan_paths`, … (also at the top level of :mod:`wedgejax`): the one
+  front door, the same checks and errors for every planner.
+"""
+
+from .._plan import Plan
+from ._api import (
+    default_chunk,
+    domain,
+    is_node_point,
+    path_at,
+    plan,
+    plan_paths,
+    plan_paths_chunked,
+    prepare,
+    resolve_planner,
+    sample,
+)
+from ._base import AbstractPlanner
+from ._default import default_planner
+from ._graph import GraphPlanner
+from ._network import ANTIPODAL_TOL, NetworkPlanner
+
+__all__ = [
+    "AbstractPlanner", "NetworkPlanner", "GraphPlanner", "default_planner", "Plan",
+    "plan", "sample", "path_at", "plan_paths", "plan_paths_chunked", "default_chunk",
+    "domain", "is_node_point", "resolve_planner", "prepare", "ANTIPODAL_TOL",
+]

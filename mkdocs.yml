@@ -15,6 +15,7 @@ hooks:
 exclude_docs: |
   /hooks.py
   /_griffe_roles.py
+  /_draw_architecture.py
   /requirements.txt
   __pycache__/
 
@@ -35,6 +36,7 @@ nav:
   - The model: model.md
   - Any number of circles: any-n.md
   - Any number of robots: krobots.md
+  - Write your own planner: planners.md
   - Inputs and errors: inputs.md
   - The analyzer: analyzer.md
   - Differentiable planning: differentiable.md
@@ -43,6 +45,7 @@ nav:
   - Command line: cli.md
   - Examples: examples.md
   - Figures: figures.md
+  - Architecture: architecture.md
   - API reference: api.md
 
 markdown_extensions:

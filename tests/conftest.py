@@ -34,6 +34,7 @@ TYPECHECKED = (
     "wedgejax.planners._network",
     "wedgejax.planners._graph",
     "wedgejax.planners._api",
+    "wedgejax.planners._deform",
     "wedgejax._geometry",
     "wedgejax._differentiable",
     "wedgejax._network",

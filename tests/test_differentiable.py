@@ -7,9 +7,9 @@ import pytest
 from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
+from wedgejax import path_at, plan, plan_paths, retract
 from wedgejax._differentiable import path_cost, plan_length, time_at_unit_speed, travelled_length
-from wedgejax import path_at, plan, plan_paths
-from wedgejax._retract import retract, same_circle
+from wedgejax._retract import same_circle
 from wedgejax._space import Config, gamma_distance, separation, vertex_distance
 
 SAMPLES = 129

@@ -172,8 +172,9 @@ def test_roles_become_links_to_documented_objects(site):
     page = (site / "api" / "index.html").read_text(encoding="utf-8")
     links = {identifier: set(ANCHOR.findall(_entry(page, identifier)))
              for identifier in ("wedgejax.plan", "wedgejax.refine", "wedgejax.Config")}
-    # :func:`~wedgejax.krobots.plan_k`, :func:`default_route`, :class:`Status`
-    assert {("#wedgejax.krobots.plan_k", "plan_k"), ("#wedgejax.default_route", "default_route"),
+    # :func:`default_planner`, :func:`~wedgejax.default_route`, :class:`Status`
+    assert {("#wedgejax.default_planner", "default_planner"),
+            ("#wedgejax.default_route", "default_route"),
             ("#wedgejax.Status", "Status")} <= links["wedgejax.plan"]
     assert ("#wedgejax.plan_paths", "plan_paths") in links["wedgejax.refine"]  # ~wedgejax.…
     assert ("#wedgejax.Config.parse", "Config.parse") in links["wedgejax.Config"]  # a method

@@ -7,8 +7,7 @@ import math
 import pytest
 
 import wedgejax as wj
-from wedgejax.krobots import graph
-from wedgejax.krobots._homology import (
+from wedgejax._homology import (
     abrams_cells,
     betti_numbers,
     gal_euler_characteristics,
@@ -16,6 +15,7 @@ from wedgejax.krobots._homology import (
     topological_complexity,
     wedge_euler_characteristic,
 )
+from wedgejax.krobots import graph
 
 FAST = [(n, k) for n in (1, 2, 3) for k in (1, 2, 3)] + [(1, 4), (4, 2)]
 SLOW = [(2, 4), (3, 4), (4, 3), (2, 5)]

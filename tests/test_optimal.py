@@ -5,9 +5,9 @@ import jax.numpy as jnp
 import numpy as np
 import pytest
 
+from wedgejax import plan, plan_paths
 from wedgejax._differentiable import plan_length, travelled_length
 from wedgejax._optimal import discretization_bound, grid, optimal_length, optimal_path
-from wedgejax import plan, plan_paths
 from wedgejax._refine import path_clearance, refine
 from wedgejax._space import Config, gamma_distance, status
 

@@ -170,3 +170,108 @@ def test_version_comes_from_the_package_metadata():
 
 def test_typed_marker_ships_with_the_package():
     assert (PACKAGE / "py.typed").exists()
+
+
+# -- the layers ----------------------------------------------------------------------------------
+
+LAYERS = (
+    ("wedgejax.tracks",),
+    ("wedgejax._types", "wedgejax._status", "wedgejax._jit", "wedgejax._space",
+     "wedgejax._steps", "wedgejax._lazy", "wedgejax._allocator"),
+    ("wedgejax._retract", "wedgejax._network", "wedgejax._routes", "wedgejax._homology",
+     "wedgejax._plan", "wedgejax.krobots._config", "wedgejax.krobots._graph",
+     "wedgejax.krobots._retract", "wedgejax.krobots._routes", "wedgejax.krobots._circle",
+     "wedgejax.krobots._planner", "wedgejax.krobots._explain", "wedgejax._explain"),
+    ("wedgejax.planners",),
+)
+"""Lower layers first: a module imports only its own layer and the layers below (the core up to
+the planners; the analyzer, the drawing and the command line sit above and are checked apart)."""
+
+
+def _layer(name: str) -> int | None:
+    for i, layer in enumerate(LAYERS):
+        if any(name == m or name.startswith(m + ".") for m in layer):
+            return i
+    return None
+
+
+def test_dependencies_point_down_the_layers():
+    modules = _modules()
+    upward = []
+    for name, tree in modules.items():
+        here = _layer(name)
+        if here is None:
+            continue
+        for target in _imports(name, tree, set(modules)):
+            there = _layer(target)
+            if there is None or there > here:
+                if not (target.startswith(name + ".")):          # a package's own modules
+                    upward.append(f"{name} -> {target}")
+    assert upward == []
+
+
+def test_planners_never_import_the_analyzer_the_drawing_or_the_cli():
+    modules = _modules()
+    above = ("wedgejax.analysis", "wedgejax.render", "wedgejax._cli")
+    offenders = {m: sorted(t for t in _imports(m, tree, set(modules)) if t.startswith(above))
+                 for m, tree in modules.items() if _layer(m) is not None}
+    assert {m: t for m, t in offenders.items() if t} == {}
+
+
+_ROBOT_COUNTS = {"k", "robots", "n_robots", "num_robots"}
+
+
+def _mentions_robot_count(node: ast.AST) -> bool:
+    for n in ast.walk(node):
+        if isinstance(n, ast.Name) and n.id in _ROBOT_COUNTS:
+            return True
+        if isinstance(n, ast.Attribute) and n.attr in _ROBOT_COUNTS:
+            return True
+        if isinstance(n, ast.Call) and getattr(n.func, "id", getattr(n.func, "attr", "")) in (
+                "count_robots", "robots_of"):
+            return True
+    return False
+
+
+def _asks_for_two_robots(test: ast.AST) -> bool:
+    """Whether ``test`` compares a number of robots with 2 (``k == 2``, ``robots != 2`` …)."""
+    for n in ast.walk(test):
+        if isinstance(n, ast.Compare) and any(isinstance(op, ast.Eq | ast.NotEq)
+                                              for op in n.ops):
+            two = any(isinstance(c, ast.Constant) and c.value == 2 and type(c.value) is int
+                      for c in [n.left, *n.comparators])
+            if two and _mentions_robot_count(n):
+                return True
+    return False
+
+
+def _robot_branches() -> dict[str, list[str]]:
+    """Per module, the branches on "two robots?" that choose code (a branch whose body only
+    raises refuses an input instead, and is listed apart)."""
+    found: dict[str, list[str]] = {}
+    for name, tree in _modules().items():
+        for node in ast.walk(tree):
+            if isinstance(node, ast.If | ast.IfExp) and _asks_for_two_robots(node.test):
+                refuses = isinstance(node, ast.If) and all(isinstance(s, ast.Raise)
+                                                           for s in node.body)
+                found.setdefault(name, []).append(("refuses " if refuses else "") +
+                                                  ast.unparse(node.test))
+    return found
+
+
+def test_one_function_chooses_the_code_by_the_number_of_robots():
+    """``default_planner`` is the one place where the number of robots picks a planner; the
+    grid optimum, a two-robot tool, refuses other numbers."""
+    branches = _robot_branches()
+    choosing = {m: b for m, b in branches.items() if any(not x.startswith("refuses ")
+                                                          for x in b)}
+    assert set(choosing) == {"wedgejax.planners._default"}, choosing
+    refusing = {m for m, b in branches.items() if m not in choosing}
+    assert refusing <= {"wedgejax._optimal"}, refusing
+
+
+def test_the_robot_branch_check_sees_branches():
+    tree = ast.parse("def f(cfg):\n    k = cfg.angle.shape[-1]\n    return a() if k == 2 else b()\n")
+    node = next(n for n in ast.walk(tree) if isinstance(n, ast.IfExp))
+    assert _asks_for_two_robots(node.test)
+    assert not _asks_for_two_robots(ast.parse("k == 3").body[0].value)

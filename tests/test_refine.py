@@ -7,10 +7,9 @@ import pytest
 from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
-from wedgejax import Status
+from wedgejax import Status, plan_paths
 from wedgejax._differentiable import travelled_length
 from wedgejax._geometry import is_regular, lift, path_clearance
-from wedgejax import plan_paths
 from wedgejax._refine import refine
 from wedgejax._space import Config, gamma_distance, separation
 

@@ -13,8 +13,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from PIL import Image
 
-from wedgejax._network import CROSS, DIAGONAL, network
 from wedgejax import FIRST, MAIN, PRELIMINARY, THIRD, plan, plan_paths
+from wedgejax._network import CROSS, DIAGONAL, network
 from wedgejax._space import Config
 from wedgejax.render import _geometry as geo
 from wedgejax.render._registry import EXTRA_FIGURES, FIGURES, figure_spec

@@ -30,7 +30,6 @@ if TYPE_CHECKING:  # the names as type checkers and the docs see them; imported 
     from ._optimal import discretization_bound, optimal_length, optimal_path
     from ._plan import Plan
     from ._refine import Refined, refine
-    from ._retract import homotopy, retract
     from ._routes import (
         ROUTES,
         Route,
@@ -74,11 +73,13 @@ if TYPE_CHECKING:  # the names as type checkers and the docs see them; imported 
         default_chunk,
         default_planner,
         domain,
+        homotopy,
         is_node_point,
         path_at,
         plan,
         plan_paths,
         plan_paths_chunked,
+        retract,
         sample,
     )
     from .render import FIGURES, render_figures
@@ -144,8 +145,8 @@ _LAZY: dict[str, str] = {
     "Wedge": "wedgejax.tracks",
     "Refined": "wedgejax._refine",
     "refine": "wedgejax._refine",
-    "homotopy": "wedgejax._retract",
-    "retract": "wedgejax._retract",
+    "homotopy": "wedgejax.planners",
+    "retract": "wedgejax.planners",
     "Config": "wedgejax._space",
     "collides": "wedgejax._space",
     "config_distance": "wedgejax._space",

@@ -99,12 +99,26 @@ def _check_circles(n: int) -> None:
         raise UsageError(f"--circles must be 1 … {MAX_CIRCLES}, got {n}")
 
 
-def _check_robots(robots: int | None, route: str | None, start_text: str) -> None:
+def _check_robots(robots: int | None) -> None:
     if robots is not None and not 1 <= robots <= MAX_ROBOTS:
         raise UsageError(f"--robots must be 1 … {MAX_ROBOTS}, got {robots}")
-    if route is not None and robots is not None and robots != 2:
+
+
+def _planner_of(k: int, n_circles: int, route: str | None, start_text: str):
+    """The default planner of k robots on n circles with ``--route``, or a usage error."""
+    from .planners import default_planner
+    from .tracks import Wedge
+
+    try:
+        return default_planner(Wedge(n_circles), k, route)
+    except ValueError:
+        if route is None:
+            raise
         raise UsageError(f"--route applies to two robots only (the paper's network); "
-                         f"--start {start_text!r} has {robots} robots: leave --route out")
+                         f"--start {start_text!r} has {k} robots: leave --route out") from None
+
+
+_NUMBERED = re.compile(r"\s*\d+\. ")
 
 
 def _plan(args: argparse.Namespace) -> int:
@@ -114,26 +128,24 @@ def _plan(args: argparse.Namespace) -> int:
     from ._space import Config
 
     _check_circles(args.circles)
-    _check_robots(args.robots, None, args.start)
+    _check_robots(args.robots)
     with jax.enable_x64(True):                  # exact decimal angles in the printout
         start = _parse(Config, args.start, args.circles, "--start", args.robots,
                        f"--robots {args.robots}")
         k = start.angle.shape[-1]
         goal = _parse(Config, args.goal, args.circles, "--goal", k,
                       f"as many as --start {_echo(args.start)!r} has")
-        _check_robots(k, args.route, _echo(args.start))
-        p, d, length = _plan_domain_length()(start, goal, n_circles=args.circles,
-                                             route=args.route)
+        planner = _planner_of(k, args.circles, args.route, _echo(args.start))
+        p, d, length = _plan_domain_length()(start, goal, planner=planner)
         lines = _explain.explain(p)
         d, length = int(d), float(length)
-    name = (f"{_explain.DOMAIN_NAMES[d]}'" if args.circles > 1
-            else ("non-antipodal", "antipodal")[d])
-    robots = "" if k == 2 else f"{k} robot{'s' * (k != 1)}, "
     print(f"P_i = {_echo(args.start)}   P_f = {_echo(args.goal)}   "
-          f"({robots}circles numbered 1 … {args.circles}, angles in fractions of a turn)")
-    print(f"domain: {name}   path length: {length:.6g}")
-    for j, line in enumerate(lines):            # explain_k numbers its own steps (k ≠ 2)
-        print(f"  {j}. {line}" if j and k == 2 else f"  {line}")
+          f"({k} robot{'s' * (k != 1)}, circles numbered 1 … {args.circles}, angles in "
+          f"fractions of a turn)")
+    print(f"domain: {planner.domain_names[d]}   path length: {length:.6g}")
+    print(f"  {lines[0]}")                       # about the pair; then the moves, numbered
+    for j, line in enumerate(lines[1:], 1):     # (unless the planner numbered them)
+        print(f"  {line}" if _NUMBERED.match(line) else f"  {j}. {line}")
     return 0
 
 
@@ -144,11 +156,11 @@ def _plan_domain_length():
     from ._jit import jit
     from .planners import domain, plan
 
-    def run(start, goal, n_circles: int, route: str | None):
-        p = plan(start, goal, n_circles=n_circles, route=route, check=False)
-        return p, domain(start, goal, n_circles=n_circles, check=False), p.length
+    def run(start, goal, planner):
+        p = plan(start, goal, planner=planner, check=False)
+        return p, domain(start, goal, planner=planner, check=False), p.length
 
-    return jit(run, static_argnames=("n_circles", "route"))
+    return jit(run, static_argnames=("planner",))
 
 
 def _parse(config_cls, text: str, n_circles: int, option: str, robots: int | None,

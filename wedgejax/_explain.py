@@ -44,9 +44,10 @@ def _move(step: int, circle, start, end) -> str | None:
 def explain(p: Plan) -> list[str]:
     """The plan in words: one sentence per moving segment of a single (unbatched) plan.
 
-    The planner that made the plan words it (:meth:`~wedgejax.AbstractPlanner.explain`).
-    The paper's planner (:func:`explain_network`) first names, for n ≥ 2, the states of r(P_i),
-    r(P_f) and their chain nodes; the graph planner (:func:`~wedgejax.krobots.explain_k`)
+    The planner that made the plan words it (:meth:`~wedgejax.AbstractPlanner.explain`): a
+    first line about the pair, then the moves. The paper's planner (:func:`explain_network`)
+    first names the states of r(P_i), r(P_f) and their chain nodes (for n = 1 whether they
+    are antipodal on D(1)); the graph planner (:func:`~wedgejax.krobots.explain_k`)
     first names the domain and the vertices u_i, u_f of G, then numbers every move. A plan in
     which nothing moves ends with the line "the robots stay where they are (P_i = P_f)".
 
@@ -74,13 +75,15 @@ def explain_network(p: Plan) -> list[str]:
     """The words of an unbatched, valid plan of the paper's planner (:func:`explain`)."""
     circle, start, end = np.asarray(p.circle), np.asarray(p.start), np.asarray(p.end)
     step = np.asarray(p.step)
-    lines = []
     if p.n_circles > 1:
         net = network(p.n_circles)
         ni, nf = (net.node_names[int(k)] for k in np.asarray(p.nodes))
         si, sf = (STATE_NAMES[int(k)] for k in np.asarray(p.states))
-        lines.append(f"r(P_i) is {si}, chain node CN_i = {ni}; "
-                     f"r(P_f) is {sf}, chain node CN_f = {nf}")
+        lines = [f"r(P_i) is {si}, chain node CN_i = {ni}; "
+                 f"r(P_f) is {sf}, chain node CN_f = {nf}"]
+    else:
+        lines = [f"r(P_i), r(P_f) are {('not antipodal', 'antipodal')[int(p.domain)]} on the "
+                 f"connecting circle D(1)"]
     moves = [m for k in range(len(step))
              if (m := _move(int(step[k]), circle[k], start[k], end[k])) is not None]
     if not moves:

@@ -89,17 +89,12 @@ def _parts(lf: Lift) -> tuple[Array, Array]:
 
 
 def _piece_clearance(lf: Lift) -> Float[Array, "*b P"]:
-    """Exact minimum separation over each piece (module docstring): ``(*b, K−1)``; for k ≠ 2
-    robots the least over every pair of robots."""
-    k = lf.u.shape[-1]
-    if k == 2:
-        return _pair_clearance(lf)
-    pairs = robot_pairs(k)
-    if not len(pairs):
-        return jnp.full(lf.via.shape[:-1], jnp.inf, lf.u.dtype)
+    """Exact minimum separation over each piece (module docstring): ``(*b, K−1)``, the least
+    over every pair of robots (+∞ for one robot)."""
+    pairs = robot_pairs(lf.u.shape[-1])
     # Each field (..., k) → (P, ..., 2): the pairs on a leading axis, robots (i, j) last.
     by_pair = Lift(*(jnp.moveaxis(jnp.asarray(x)[..., pairs], -2, 0) for x in lf))
-    return jnp.min(_pair_clearance(by_pair), axis=0)
+    return jnp.min(_pair_clearance(by_pair), axis=0, initial=jnp.inf)
 
 
 def _pair_clearance(lf: Lift) -> Float[Array, "*b P"]:

@@ -1,41 +1,198 @@
-"""Homology of the two-robot configuration space of a wedge of circles.
+"""Homology of Conf_k(Γ), k robots on the wedge Γ = ∨ₙ S¹, for every k, and its TC.
 
-Let Γ be the wedge of ``n`` circles joined at one vertex ``v`` and X = C²(Γ) = Γ×Γ \\ Δ the
-space of ordered pairs of distinct points on Γ. X is homotopy equivalent to a wedge of
-``3n(n-1) + 1`` circles. This module checks that independently: it builds Abrams' discretized
-configuration space D²(G) of a subdivision G of Γ and computes its Betti numbers by exact linear
-algebra. Pure numpy/stdlib.
+1. Abrams' discretized configuration space D_k(Γ'): Γ' cuts each circle into
+   m ≥ max(3, k + 1) edges, enough for Abrams' theorem (every cycle has at least k + 1 edges and
+   there is only one essential vertex), so D_k(Γ') is a deformation retract of Conf_k(Γ). Its
+   cells are the k-tuples of closed cells of Γ' with pairwise disjoint closures; the Betti
+   numbers come from exact ranks of the boundary matrices over Z/p, by sparse elimination, for
+   two primes (they agree with the rational rank unless a prime divides every maximal nonzero
+   minor; the two results are checked against each other). For two robots this is D²(G) and
+   the answer (1, 3n(n − 1) + 1, 0), which nothing here uses.
+2. The graph G onto which Conf_k(Γ) retracts (:func:`~wedgejax.krobots.graph`): b₀(G) and
+   b₁ = E − V + b₀, an independent check, and the TC.
+3. Gal's generating function Σₖ χ(Conf_k Γ) tᵏ/k! = Π_v (1 + (1 − d(v)) t) / (1 − t)^|E|,
+   for any finite graph given by its vertex degrees and number of edges (exact fractions).
+
+Pure numpy and the standard library.
 """
 
 from __future__ import annotations
 
+import math
+import numbers
 from dataclasses import dataclass
+from fractions import Fraction
 from functools import cached_property
 
 import numpy as np
 
-from ._cells import (
-    GraphCell,
-    _boundary_chain,
-    _check_int,
-    _closure,
-    _dim,
-    _subdivided_wedge,
-)
+from .tracks import Wedge
 
 __all__ = [
-    "CellComplex",
-    "abrams_complex",
-    "betti_numbers",
-    "graph_betti_number",
-    "tc_of_graph",
-    "topological_complexity",
+    "CellComplex", "abrams_complex", "abrams_cells", "betti_numbers", "graph_betti_number",
+    "graph_betti_numbers", "gal_euler_characteristics", "wedge_euler_characteristic",
+    "tc_of_graph", "topological_complexity", "PRIMES", "Vertex", "Edge", "GraphCell",
 ]
 
-Cell = tuple[GraphCell, GraphCell]
+# -- cells of the subdivided wedge ----------------------------------------------------------------
 
-#: The Mersenne prime 2^31 - 1: residues are < 2^31, so a product of two fits in int64.
-PRIME = 2_147_483_647
+Vertex = str
+Edge = tuple[Vertex, Vertex]
+GraphCell = Vertex | Edge
+
+
+def _check_int(name: str, value: object, minimum: int) -> int:
+    if isinstance(value, bool) or not isinstance(value, numbers.Integral):
+        raise ValueError(f"{name} must be an integer, got {value!r}")
+    if value < minimum:
+        raise ValueError(f"{name} must be >= {minimum}, got {value}")
+    return int(value)
+
+
+def _circles(track: int | Wedge) -> int:
+    """The number of circles of a track given as a Wedge or as a number."""
+    return track.n_circles if isinstance(track, Wedge) else track
+
+
+def _subdivided_wedge(n_circles: int, subdivision: int) -> tuple[list[Vertex], list[Edge]]:
+    """G: loop k is the cycle v - wk.1 - ... - wk.(m-1) - v of ``m = subdivision`` edges."""
+    vertices: list[Vertex] = ["v"]
+    edges: list[Edge] = []
+    for k in range(1, n_circles + 1):
+        loop = ["v", *(f"w{k}.{j}" for j in range(1, subdivision)), "v"]
+        vertices.extend(loop[1:-1])
+        edges.extend(zip(loop[:-1], loop[1:], strict=True))
+    return vertices, edges
+
+
+def _closure(c: GraphCell) -> set[Vertex]:
+    return {c} if isinstance(c, str) else set(c)
+
+
+def _dim(c: GraphCell) -> int:
+    return 0 if isinstance(c, str) else 1
+
+
+def _boundary_chain(c: GraphCell) -> list[tuple[int, Vertex]]:
+    """∂ of a cell of G as (sign, vertex) terms: ∂[u, w] = w - u, ∂(vertex) = 0."""
+    return [] if isinstance(c, str) else [(-1, c[0]), (1, c[1])]
+
+
+# -- Abrams' discretized configuration spaces ----------------------------------------------------
+
+PRIMES = (2_147_483_647, 1_000_000_007)
+"""The two primes of the exact ranks (residues < 2³¹, so a product of two fits in int64)."""
+
+Cell = tuple
+"""A cell of D_k(Γ'): a k-tuple of closed cells of Γ'."""
+
+
+def abrams_cells(n_circles: int, n_robots: int, subdivision: int | None = None):
+    """The cells of D_k(Γ') by dimension: tuples of k closed cells with disjoint closures.
+
+    Args:
+        n_circles: n ≥ 1.
+        n_robots: k ≥ 1.
+        subdivision: edges per circle (default max(3, k + 1); at least that many).
+
+    Returns:
+        A list (dimension 0 … k) of lists of cells; a cell is a tuple of k cells of Γ' (a
+        vertex name or an edge ``(u, w)``).
+
+    Raises:
+        ValueError: for sizes that are not integers ≥ 1 or a subdivision that is too coarse.
+    """
+    n = _check_int("n_circles", n_circles, 1)
+    k = _check_int("n_robots", n_robots, 1)
+    least = max(3, k + 1)
+    m = least if subdivision is None else _check_int("subdivision", subdivision, least)
+    vertices, edges = _subdivided_wedge(n, m)
+    graph_cells: list[GraphCell] = [*vertices, *edges]
+    pieces = [(c, _closure(c)) for c in graph_cells]
+    cells: list[list[tuple]] = [[] for _ in range(k + 1)]
+
+    def extend(prefix: tuple, used: set, dim: int) -> None:
+        if len(prefix) == k:
+            cells[dim].append(prefix)
+            return
+        for c, closure in pieces:
+            if not closure & used:
+                extend((*prefix, c), used | closure, dim + _dim(c))
+
+    extend((), set(), 0)
+    return cells
+
+
+def _boundary_columns(cells: list[list[tuple]], dim: int) -> list[dict[int, int]]:
+    """∂ of each ``dim``-cell as {row index among the (dim − 1)-cells: coefficient}.
+
+    ∂(c₁ × … × c_k) = Σᵢ (−1)^(dim c₁ + … + dim c_{i−1}) c₁ × … × ∂cᵢ × … × c_k.
+    """
+    row = {cell: i for i, cell in enumerate(cells[dim - 1])}
+    columns = []
+    for cell in cells[dim]:
+        column: dict[int, int] = {}
+        before = 0
+        for i, c in enumerate(cell):
+            for sign, face in _boundary_chain(c):
+                key = row[(*cell[:i], face, *cell[i + 1:])]
+                column[key] = column.get(key, 0) + (-1) ** before * sign
+            before += _dim(c)
+        columns.append({r: v for r, v in column.items() if v})
+    return columns
+
+
+def _rank(columns: list[dict[int, int]], p: int) -> int:
+    """Rank over Z/p of a sparse matrix given by columns (column reduction by lowest row)."""
+    pivots: dict[int, dict[int, int]] = {}
+    for column in columns:
+        col = {r: v % p for r, v in column.items() if v % p}
+        while col:
+            low = max(col)
+            other = pivots.get(low)
+            if other is None:
+                inverse = pow(col[low], -1, p)
+                pivots[low] = {r: v * inverse % p for r, v in col.items()}
+                break
+            factor = col[low]
+            for r, v in other.items():
+                x = (col.get(r, 0) - factor * v) % p
+                if x:
+                    col[r] = x
+                else:
+                    col.pop(r, None)
+    return len(pivots)
+
+
+def betti_numbers(n_circles: int | Wedge, n_robots: int = 2, *,
+                  subdivision: int | None = None) -> tuple[int, ...]:
+    """The Betti numbers (b₀, …, b_k) of Conf_k(Γ), k robots on the wedge Γ of ``n_circles``
+    circles, from Abrams' discretized configuration space.
+
+    b_i = dim C_i − rank ∂_i − rank ∂_{i+1}, with exact ranks (module docstring).
+    ``betti_numbers(3)`` = (1, 19, 0); ``betti_numbers(3, 3)`` = (1, 121, 0, 0).
+
+    Args:
+        n_circles: the number n ≥ 1 of circles, or the track (a :class:`~wedgejax.Wedge`).
+        n_robots: the number k ≥ 1 of robots.
+        subdivision: edges per circle of the subdivided graph (default max(3, k + 1); the
+            answer does not depend on it).
+
+    Returns:
+        ``(b0, …, bk)`` as Python ints: k + 1 numbers.
+
+    Raises:
+        ValueError: ``n_circles``, ``n_robots`` or ``subdivision`` is not an integer or is
+            below its minimum.
+        ArithmeticError: if the ranks modulo the two :data:`PRIMES` differ.
+    """
+    cells = abrams_cells(_circles(n_circles), n_robots, subdivision)
+    columns = [_boundary_columns(cells, d) for d in range(1, len(cells))]
+    ranks = [[_rank(c, p) for c in columns] for p in PRIMES]
+    if ranks[0] != ranks[1]:
+        raise ArithmeticError(f"ranks modulo {PRIMES} differ: {ranks}")
+    r = [0, *ranks[0], 0]
+    return tuple(len(c) - r[d] - r[d + 1] for d, c in enumerate(cells))
 
 
 @dataclass(frozen=True, eq=False)
@@ -63,22 +220,19 @@ class CellComplex:
 
     @cached_property
     def betti_numbers(self) -> tuple[int, ...]:
-        """b_k = dim C_k - rank ∂_k - rank ∂_{k+1}, with ranks taken modulo :data:`PRIME`."""
-        ranks = [0, *(_rank_mod_p(d) for d in self.boundary), 0]
+        """b_k = dim C_k - rank ∂_k - rank ∂_{k+1}, ranks modulo the first of :data:`PRIMES`."""
+        columns = [[{int(i): int(d[i, j]) for i in np.flatnonzero(d[:, j])}
+                    for j in range(d.shape[1])] for d in self.boundary]
+        ranks = [0, *(_rank(c, PRIMES[0]) for c in columns), 0]
         return tuple(len(c) - ranks[k] - ranks[k + 1] for k, c in enumerate(self.cells))
 
 
 def abrams_complex(n_circles: int, subdivision: int = 3) -> CellComplex:
-    """Abrams' discretized configuration space D²(G) of the wedge of ``n_circles`` circles.
+    """Abrams' discretized configuration space D²(G) of two robots, as matrices.
 
-    G cuts each circle into ``subdivision = m`` edges. The cells of D²(G) are the ordered pairs
-    (c1, c2) of closed cells of G with disjoint closures, of dimension dim c1 + dim c2, and
-    ∂(c1 × c2) = ∂c1 × c2 + (-1)^{dim c1} c1 × ∂c2 (faces of such cells are again such cells).
-
-    Abrams' theorem makes D²(G) a deformation retract of C²(Γ) when every path between distinct
-    essential vertices has at least 3 edges and every essential cycle at least 3 edges. Here the
-    only essential vertex is v (no path condition) and each cycle has m ≥ 3 edges, so m ≥ 3
-    suffices.
+    The cells of :func:`abrams_cells` for k = 2 (ordered pairs (c1, c2) of closed cells of G
+    with disjoint closures, of dimension dim c1 + dim c2), with the dense integer matrices of
+    ∂(c1 × c2) = ∂c1 × c2 + (-1)^{dim c1} c1 × ∂c2. A subdivision m ≥ 3 suffices for two robots.
 
     Args:
         n_circles: the number n ≥ 1 of circles of Γ.
@@ -91,86 +245,18 @@ def abrams_complex(n_circles: int, subdivision: int = 3) -> CellComplex:
     Raises:
         ValueError: ``n_circles`` or ``subdivision`` is not an integer or is below its minimum.
     """
-    n_circles = _check_int("n_circles", n_circles, 1)
-    subdivision = _check_int("subdivision", subdivision, 3)
-    vertices, edges = _subdivided_wedge(n_circles, subdivision)
-    graph_cells: list[GraphCell] = [*vertices, *edges]
-    cells: list[list[Cell]] = [[], [], []]
-    for c1 in graph_cells:
-        for c2 in graph_cells:
-            if not _closure(c1) & _closure(c2):
-                cells[_dim(c1) + _dim(c2)].append((c1, c2))
-
+    cells = abrams_cells(n_circles, 2, subdivision)
     boundary = []
-    for k in (1, 2):
-        row = {cell: i for i, cell in enumerate(cells[k - 1])}
-        d = np.zeros((len(cells[k - 1]), len(cells[k])), dtype=np.int64)
-        for j, (c1, c2) in enumerate(cells[k]):
-            for sign, face in _boundary_chain(c1):
-                d[row[face, c2], j] += sign
-            for sign, face in _boundary_chain(c2):
-                d[row[c1, face], j] += (-1) ** _dim(c1) * sign
+    for dim in (1, 2):
+        d = np.zeros((len(cells[dim - 1]), len(cells[dim])), dtype=np.int64)
+        for j, column in enumerate(_boundary_columns(cells, dim)):
+            for i, value in column.items():
+                d[i, j] = value
         boundary.append(d)
     return CellComplex(cells=tuple(map(tuple, cells)), boundary=tuple(boundary))
 
 
-def _rank_mod_p(matrix: np.ndarray, p: int = PRIME) -> int:
-    """Rank over Z/p by Gaussian elimination in int64, reducing mod p after every product.
-
-    For an integer matrix of rational rank r this equals r unless p divides every r×r minor,
-    which is pathological for these small 0/±1 matrices and p ≈ 2^31.
-    """
-    a = np.asarray(matrix, dtype=np.int64) % p
-    rank = 0
-    for col in range(a.shape[1]):
-        pivots = np.flatnonzero(a[rank:, col])
-        if pivots.size == 0:
-            continue
-        pivot = rank + pivots[0]
-        a[[rank, pivot]] = a[[pivot, rank]]
-        a[rank] = a[rank] * pow(int(a[rank, col]), -1, p) % p
-        others = a[:, col].copy()
-        others[rank] = 0
-        a = (a - np.outer(others, a[rank]) % p) % p
-        rank += 1
-        if rank == a.shape[0]:
-            break
-    return rank
-
-
-def betti_numbers(n_circles: int, n_robots: int = 2, *, subdivision: int | None = None
-                  ) -> tuple[int, ...]:
-    """The Betti numbers (b₀, …, b_k) of C^k(Γ), k robots on the wedge Γ of ``n_circles``
-    circles.
-
-    Computed from Abrams' discretized configuration space by exact ranks of its boundary
-    matrices: b_i = dim C_i − rank ∂_i − rank ∂_{i+1}. For two robots the complex is D²(G)
-    (:func:`abrams_complex`) and the expected answer (1, 3n(n − 1) + 1, 0), which nothing here
-    uses; the network N gives the same b₁ independently. For k ≠ 2 robots it is
-    :func:`wedgejax.krobots.betti_numbers`.
-
-    Args:
-        n_circles: the number n ≥ 1 of circles.
-        n_robots: the number k ≥ 1 of robots.
-        subdivision: edges per circle of the subdivided graph (default 3 for two robots,
-            max(3, k + 1) otherwise; the answer does not depend on it).
-
-    Returns:
-        ``(b0, …, bk)`` as Python ints: k + 1 numbers.
-
-    Raises:
-        ValueError: ``n_circles``, ``n_robots`` or ``subdivision`` is not an integer or is
-            below its minimum.
-    """
-    k = _check_int("n_robots", n_robots, 1)
-    if k != 2:
-        from .krobots._homology import betti_numbers as betti_numbers_k
-
-        return betti_numbers_k(n_circles, k, subdivision)
-    b0, b1, b2 = abrams_complex(n_circles, 3 if subdivision is None else subdivision
-                                ).betti_numbers
-    return b0, b1, b2
-
+# -- graphs, Euler characteristics and TC ---------------------------------------------------------
 
 def graph_betti_number(num_vertices: int, num_edges: int, num_components: int = 1) -> int:
     """The first Betti number b₁ = E − V + c of a graph.
@@ -213,23 +299,74 @@ def tc_of_graph(b1: int) -> int:
     return min(b1 + 1, 3)
 
 
-def topological_complexity(n_circles: int) -> int:
-    """Topological complexity of C²(Γ), Γ the wedge of ``n_circles`` circles (non-reduced).
-
-    C²(Γ) is homotopy equivalent to a connected graph, so its TC is :func:`tc_of_graph` of its
-    first Betti number, computed by :func:`betti_numbers`: 2 for n = 1 and 3 for n ≥ 2.
-
-    Args:
-        n_circles: the number n ≥ 1 of circles.
-
-    Returns:
-        TC as a Python int.
+def graph_betti_numbers(n_circles: int, n_robots: int) -> tuple[int, int]:
+    """(b₀, b₁) of the graph G ≃ Conf_k(∨ₙ S¹): components and E − V + b₀.
 
     Raises:
-        ValueError: ``n_circles`` is not an integer or is below 1.
-        RuntimeError: the computed complex is not connected (b₀ ≠ 1), which would be a bug.
+        ValueError: as :func:`~wedgejax.krobots.graph`.
     """
-    b0, b1, _ = betti_numbers(n_circles, 2)
-    if b0 != 1:
-        raise RuntimeError(f"D²(G) should be connected, found b0 = {b0}")
-    return tc_of_graph(b1)
+    from .krobots._graph import graph
+
+    g = graph(n_circles, n_robots)
+    return g.num_components, g.betti_number
+
+
+def gal_euler_characteristics(degrees: list[int], num_edges: int, k_max: int) -> list[int]:
+    """χ(Conf_k Γ) for k = 0 … k_max from Gal's generating function.
+
+    Σₖ χ(Conf_k Γ) tᵏ/k! = Π_v (1 + (1 − d(v)) t) / (1 − t)^|E|, expanded exactly.
+
+    Args:
+        degrees: the degree d(v) of every vertex of the graph Γ (a loop counts twice).
+        num_edges: |E|.
+        k_max: the largest k.
+
+    Returns:
+        ``[χ₀, …, χ_{k_max}]`` as integers.
+
+    Raises:
+        ValueError: if a coefficient times k! is not an integer (the input is not a graph).
+    """
+    series = [Fraction(math.comb(num_edges + j - 1, j)) for j in range(k_max + 1)]
+    for d in degrees:
+        series = [series[j] + (1 - d) * (series[j - 1] if j else 0) for j in range(k_max + 1)]
+    chis = [series[j] * math.factorial(j) for j in range(k_max + 1)]
+    if any(x.denominator != 1 for x in chis):
+        raise ValueError(f"non-integral Euler characteristics {chis}: not a graph")
+    return [int(x) for x in chis]
+
+
+def wedge_euler_characteristic(n_circles: int, n_robots: int,
+                               subdivision: int = 3) -> int:
+    """χ(Conf_k(∨ₙ S¹)) by :func:`gal_euler_characteristics` on the simplicial subdivision
+    (v of degree 2n, n·(m − 1) vertices of degree 2, n·m edges, m = ``subdivision``)."""
+    n = _check_int("n_circles", n_circles, 1)
+    k = _check_int("n_robots", n_robots, 0)
+    m = _check_int("subdivision", subdivision, 3)
+    return gal_euler_characteristics([2 * n] + [2] * (n * (m - 1)), n * m, k)[k]
+
+
+def topological_complexity(n_circles: int | Wedge, n_robots: int = 2) -> int:
+    """Farber's (non-reduced) TC of Conf_k(∨ₙ S¹), of each path component.
+
+    Conf_k(Γ) is homotopy equivalent to the graph G, whose components have b₁ = b₁(G)/b₀(G).
+    A connected graph has TC = 1 (a tree), 2 (b₁ = 1) or 3 (b₁ ≥ 2) (:func:`tc_of_graph`;
+    Farber, "Topological complexity of motion planning", 2003). So TC = 3 for n ≥ 2 — for
+    k ≥ 2 this is Farber's conjecture for configuration spaces of graphs with one essential
+    vertex, proved in general by Knudsen ("Farber's conjecture for planar graphs" and "The
+    topological complexity of pure graph braid groups is stably maximal", 2021–22) — and
+    TC = 2 for n = 1, where Conf_k(S¹) is (k − 1)! circles (for k ≥ 3 pairs in different
+    components have no path at all, so the value is that of each component).
+
+    Args:
+        n_circles: n ≥ 1, or the track (a :class:`~wedgejax.Wedge`).
+        n_robots: k ≥ 1.
+
+    Returns:
+        1, 2 or 3.
+
+    Raises:
+        ValueError: for sizes that are not integers ≥ 1.
+    """
+    b0, b1 = graph_betti_numbers(_circles(n_circles), n_robots)
+    return tc_of_graph(b1 // b0)

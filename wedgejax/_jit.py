@@ -165,7 +165,8 @@ class _Kernel:
     """
 
     def __init__(self, fun: Callable, kwargs: dict[str, Any]):
-        self._fun, self._kwargs, self._jitted = fun, kwargs, None
+        self._fun, self._kwargs = fun, kwargs
+        self._jitted: Any = None
         self.plain = jax.jit(fun, **kwargs)
         functools.update_wrapper(self, fun)
 

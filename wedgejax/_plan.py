@@ -8,15 +8,16 @@ from typing import TYPE_CHECKING, Any
 
 import jax
 import jax.numpy as jnp
+import numpy as np
 
-from ._space import Config
+from ._space import Config, safe_divide
 from ._status import Status
 from ._types import Array, Bool, Float, Int
 
 if TYPE_CHECKING:
     from .planners import AbstractPlanner
 
-__all__ = ["Plan"]
+__all__ = ["Plan", "evaluate_plan"]
 
 
 # Not checked by jaxtyping's import hook: JAX rebuilds this pytree through __init__ with
@@ -105,9 +106,78 @@ class Plan:
         """P_f."""
         return Config(self.circle[..., -1, :], jnp.mod(self.end[..., -1, :], 1.0))
 
+    @classmethod
+    def build(cls, circle: Int[Array, "*batch S k"], start: Float[Array, "*batch S k"],
+              end: Float[Array, "*batch S k"], step: Any, status: Int[Array, "*batch"],
+              domain: Int[Array, "*batch"], planner: AbstractPlanner,
+              nodes: Int[Array, "*batch 2"] | None = None,
+              states: Int[Array, "*batch 2"] | None = None) -> Plan:
+        """A plan from its segments, with the failure values where ``status`` is not 0.
+
+        Angles become NaN and the domain −1 for an invalid pair; ``step`` (the step of each of
+        the S segments, a sequence) is broadcast to the batch; ``nodes`` and ``states`` default
+        to −1 (a planner without them).
+        """
+        bad = status != Status.OK
+        nan = jnp.asarray(jnp.nan, start.dtype)
+        fill = jnp.full((*status.shape, 2), -1, jnp.int32)
+        steps = np.asarray(step, np.int32)
+        return cls(circle=circle.astype(jnp.int32),
+                   start=jnp.where(bad[..., None, None], nan, start),
+                   end=jnp.where(bad[..., None, None], nan, end),
+                   step=jnp.broadcast_to(jnp.asarray(steps), (*status.shape, len(steps))),
+                   domain=jnp.where(bad, -1, domain).astype(jnp.int32),
+                   nodes=fill if nodes is None else nodes.astype(jnp.int32),
+                   states=fill if states is None else states.astype(jnp.int32),
+                   status=status, planner=planner)
+
     def __getitem__(self, index: Any) -> Plan:
         """The plans at ``index`` of the batch (``plan[i]``, ``plan[i, j]``, ``plan[mask]``)."""
         index = index if isinstance(index, tuple) else (index,)
         if len(index) > len(self.shape) and Ellipsis not in index:
             raise IndexError(f"too many indices for a plan of batch shape {self.shape}")
         return jax.tree_util.tree_map(lambda x: x[(*index, Ellipsis)], self)
+
+
+def evaluate_plan(p: Plan, t: Float[Array, "*#batch K"]) -> Config:
+    """Positions ``(*batch, K, k)`` of plans at fractions t of their travelled length (exact P_i,
+    P_f at t = 0, 1); NaN angles and circle −1 for an invalid plan.
+
+    The sample at arc length s = t·L lies on the segment picked by one select per segment
+    boundary (segments of length 0 are skipped), at the fraction (s − begin)/length of it.
+    The robots' steps are summed one by one, in robot order: XLA's reduction over a short
+    axis associates differently with the batch size, and a pair's path must not depend on
+    the batch (or chunk) it is planned in.
+    """
+    steps = jnp.abs(p.end - p.start)
+    lengths = steps[..., 0]                                            # (*b, S)
+    for i in range(1, steps.shape[-1]):
+        lengths = lengths + steps[..., i]
+    cum_end = jnp.cumsum(lengths, -1)
+    s = (t * cum_end[..., -1:])[..., None]                             # (*b, K, 1)
+    num = p.circle.shape[-2]
+
+    def pick(x, j):                                                    # (*b, S, k) → (*b,1,k)
+        return x[..., j:j + 1, :]
+
+    circle, a0, a1 = pick(p.circle, 0), pick(p.start, 0), pick(p.end, 0)
+    inv = safe_divide(1.0, lengths)[..., None, None]
+    inv_len, begin = inv[..., 0, :, :], (cum_end - lengths)[..., 0, None, None]
+    for j in range(1, num):
+        on = cum_end[..., j - 1, None, None] <= s
+        circle = jnp.where(on, pick(p.circle, j), circle)
+        a0, a1 = jnp.where(on, pick(p.start, j), a0), jnp.where(on, pick(p.end, j), a1)
+        inv_len = jnp.where(on, inv[..., j, :, :], inv_len)
+        begin = jnp.where(on, (cum_end - lengths)[..., j, None, None], begin)
+    frac = jnp.clip(jnp.where(inv_len > 0, (s - begin) * inv_len, 0.0), 0.0, 1.0)
+    angle = a0 + frac * (a1 - a0)
+    angle = angle - jnp.floor(angle)
+    first, last = (t == 0)[..., None], (t == 1)[..., None]
+    angle = jnp.where(first, pick(p.start, 0), angle)
+    angle = jnp.where(last, jnp.mod(pick(p.end, num - 1), 1.0), angle)
+    circle = jnp.where(first, pick(p.circle, 0), jnp.where(last, pick(p.circle, num - 1),
+                                                             circle))
+    bad = ~p.valid[..., None, None]
+    return Config(jnp.where(bad, -1, circle), jnp.where(bad, jnp.nan, angle))
+
+

@@ -10,34 +10,25 @@ by one common factor ``(1 − t) + t·λ``:
 The formulas agree where exactly one robot is at v, so H is continuous on X. ``retract`` snaps
 the end state exactly onto N (the farther robot to θ = ½, the antipode as θ_A ± ½).
 
-``retract`` and ``homotopy`` take k robots (the last axis of the Config): for k ≠ 2 they are
-r : Conf_k(Γ) → G and its deformation (:func:`~wedgejax.krobots.retract_k`,
-:func:`~wedgejax.krobots.homotopy_k`), checked and masked as here.
+These are the formulas, unchecked; :func:`wedgejax.retract` and :func:`wedgejax.homotopy` are the
+checked public functions, for every planner (:meth:`~wedgejax.NetworkPlanner.retract` is this
+one).
 """
 
 from __future__ import annotations
 
 import jax
 import jax.numpy as jnp
-import numpy as np
 
-from ._jit import is_concrete
 from ._space import (
     Config,
-    as_config,
     below_one,
-    count_robots,
-    entry_name,
     safe_divide,
-    status,
-    validate,
     vertex_distance,
 )
-from ._status import Status
-from ._types import Array, Bool, Float
-from .krobots._retract import homotopy_k, retract_k
+from ._types import Array, Bool
 
-__all__ = ["homotopy", "retract"]
+__all__ = ["homotopy_unchecked", "retract_unchecked", "same_circle"]
 
 
 def same_circle(cfg: Config) -> Bool[Array, "*batch"]:
@@ -115,117 +106,3 @@ def retract_unchecked(cfg: Config) -> Config:
     tb = jnp.where(snap, antipode, tb)
     angle = jnp.stack([ta, tb], axis=-1).astype(dtype)
     return Config(circle=cfg.circle, angle=angle)
-
-
-def _robots(cfg, n_circles: int | None) -> int:
-    """k of ``cfg``; for k ≠ 2 the graph G depends on n, so ``n_circles`` is required."""
-    k = count_robots(cfg=cfg)
-    if k != 2 and n_circles is None:
-        raise ValueError(f"n_circles is required for {k} robots (the retraction onto the graph "
-                         f"G counts the robots on each of the n circles)")
-    return k
-
-
-def _formula(cfg: Config, n_circles: int | None, t=None) -> Config:
-    """r (``t`` None) or H_t of two or of k robots, unmasked (:func:`_robots` checked k, n)."""
-    if n_circles is None or count_robots(cfg=cfg) == 2:
-        return retract_unchecked(cfg) if t is None else homotopy_unchecked(cfg, t)
-    return retract_k(cfg, n_circles) if t is None else homotopy_k(cfg, t, n_circles)
-
-
-def _checked(cfg, n_circles, check: bool, *others):
-    """(config, status) of a public argument: validated eagerly (when ``cfg`` and ``others``
-    are all concrete), else converted."""
-    if check and is_concrete(cfg, *others):
-        cfg = validate(cfg, n_circles, "cfg")
-    else:
-        cfg = as_config(cfg, "cfg", robots=None)
-    return cfg, status(cfg, n_circles)
-
-
-def _check_time(t) -> None:
-    """Eagerly: a ``ValueError`` for a homotopy time that is NaN or outside [0, 1]."""
-    if not is_concrete(t):
-        return
-    values = np.asarray(t)
-    bad = ~((values >= 0) & (values <= 1))                          # NaN fails both
-    if bad.any():
-        index = tuple(int(i) for i in np.argwhere(bad)[0])
-        where = entry_name("t", index)
-        more = f" ({int(bad.sum())} in total)" if bad.sum() > 1 else ""
-        raise ValueError(f"{where} must be in [0, 1] (the homotopy time: H_0 = id, H_1 = r), "
-                         f"got {float(values[index]):.6g}{more}")
-
-
-def _mask(out: Config, code) -> Config:
-    """Circle −1 and NaN angles where ``code`` is not OK (the failure value inside jit)."""
-    bad = (code != Status.OK)[..., None]
-    return Config(jnp.where(bad, -1, out.circle), jnp.where(bad, jnp.nan, out.angle))
-
-
-def homotopy(cfg: Config, t: Float[Array, "*batch"] | float, n_circles: int | None = None, *,
-             check: bool = True) -> Config:
-    """H_t(P): both distances to the vertex scaled by ``(1 − t) + t·λ``; H_0 = id, H_1 = r.
-
-    For k ≠ 2 robots H_t = (1 − t)·P + t·r(P) robot by robot
-    (:func:`~wedgejax.krobots.homotopy_k`).
-
-    Args:
-        cfg: configurations ``(*batch, k)``.
-        t: homotopy time in [0, 1], broadcast against the batch shape.
-        n_circles: number of circles for the circle-range check (``None``: circles ≥ 0;
-            required for k ≠ 2).
-        check: validate concrete input eagerly. With ``check=False`` nothing is validated or
-            masked: the formula is evaluated as it is, for any input and any ``t``.
-
-    Returns:
-        Config ``(*broadcast(batch, t), k)``; circle −1 and NaN angles for an invalid
-        configuration or a ``t`` that is NaN or outside [0, 1] (under ``jit``, where nothing
-        can raise).
-
-    Raises:
-        TypeError: not a Config, or a wrong dtype (eagerly).
-        ValueError: an invalid configuration (eagerly), naming the first bad batch index; a
-            concrete ``t`` that is NaN or outside [0, 1], naming its first bad entry;
-            ``n_circles`` missing for k ≠ 2.
-    """
-    _robots(cfg, n_circles)
-    if not check:
-        return _formula(cfg, n_circles, t)
-    _check_time(t)
-    cfg, code = _checked(cfg, n_circles, check, t)
-    out = _formula(cfg, n_circles, t)
-    t_ok = (t >= 0) & (t <= 1)                                      # NaN fails both
-    code = jnp.where(t_ok, code, Status.ANGLE_RANGE)
-    return _mask(out, jnp.broadcast_to(code, out.shape))
-
-
-def retract(cfg: Config, n_circles: int | None = None, *, check: bool = True) -> Config:
-    """r(P) = H_1(P) ∈ N, snapped exactly onto the network.
-
-    Different circles: the farther robot exactly at θ = ½. Same circle: B exactly at θ_A ± ½,
-    unless rounding would put it on v, where it keeps its own scaled distance. Angles stay in
-    [0, 1) and a robot off v stays off v.
-
-    For k ≠ 2 robots r : Conf_k(Γ) → G (:func:`~wedgejax.krobots.retract_k`).
-
-    Args:
-        cfg: configurations ``(*batch, k)``.
-        n_circles: number of circles for the circle-range check (``None``: circles ≥ 0;
-            required for k ≠ 2).
-        check: validate concrete input eagerly; ``False`` evaluates the formula unmasked.
-
-    Returns:
-        Config ``(*batch, k)``; circle −1 and NaN angles for an invalid configuration (under
-        ``jit``).
-
-    Raises:
-        TypeError: not a Config, or a wrong dtype (eagerly).
-        ValueError: an invalid configuration (eagerly), naming the first bad batch index;
-            ``n_circles`` missing for k ≠ 2.
-    """
-    _robots(cfg, n_circles)
-    if not check:
-        return _formula(cfg, n_circles)
-    cfg, code = _checked(cfg, n_circles, check)
-    return _mask(_formula(cfg, n_circles), code)

@@ -234,7 +234,7 @@ def _zigzag_moves(xp, node_i, node_f, net: Network):
     where = np.argsort(np.array(cycle)).astype(np.int32)        # position of each node
     pos_i, pos_f = xp.asarray(where)[node_i], xp.asarray(where)[node_f]
     steps = (pos_f - pos_i) % m
-    k = xp.arange(m - 1, dtype=np.int32)
+    k = xp.arange(m - 1, dtype=np.int32).reshape((1,) * pos_i.ndim + (m - 1,))
     hop = xp.asarray(hops)[(pos_i[..., None] + k) % m]
     return xp.where(k < steps[..., None], hop, 2 * net.num_edges + node_f[..., None])
 

@@ -35,6 +35,7 @@ __all__ = [
     "validate",
     "robot_pairs",
     "count_robots",
+    "lead",
     "check_int32",
     "entry_name",
 ]
@@ -260,7 +261,8 @@ def as_config(cfg: Any, name: str = "cfg", robots: int | None = 2) -> Config:
     circle, angle = _as_array(cfg.circle), _as_array(cfg.angle)
     k = np.shape(angle)[-1] if np.ndim(angle) else 0
     if k < 1 or (robots is not None and k != robots) or np.shape(circle) != np.shape(angle):
-        want = "(..., 2) (robots A, B)" if robots == 2 else f"(..., {robots or 'k'})"
+        want = (f"(..., {robots}) (robots {', '.join(LETTERS[:robots])})"
+                if robots is not None and robots <= len(LETTERS) else f"(..., {robots or 'k'})")
         raise ValueError(f"{name}.circle and {name}.angle must both have shape {want}, "
                          f"got {np.shape(circle)} and {np.shape(angle)}")
     circle_ok = jnp.issubdtype(circle.dtype, jnp.integer)
@@ -391,6 +393,12 @@ def below_one(dtype) -> float:
     return float(1.0 - jnp.finfo(dtype).epsneg)
 
 
+def lead(x: Any, ndim: int) -> Any:
+    """``x`` with leading axes of length 1 added up to ``ndim`` axes (NumPy or JAX): explicit
+    broadcasting, as ``jax_numpy_rank_promotion="raise"`` asks for."""
+    return x.reshape((1,) * (ndim - x.ndim) + tuple(x.shape))
+
+
 def safe_divide(num, den, default: float = 0.0):
     """``num / den`` where ``den ≠ 0``, else ``default``; the double-where keeps the gradient
     finite (0) on the excluded branch."""
@@ -470,23 +478,17 @@ def separation(cfg: Config) -> Scalar:
     Returns:
         float ``(*batch,)``.
     """
-    k = np.shape(cfg.angle)[-1]
-    if k != 2:
-        pairs = robot_pairs(k)
-        if not len(pairs):
-            return jnp.full(np.shape(cfg.angle)[:-1], jnp.inf, jnp.result_type(cfg.angle))
-        pair = Config(_by_pairs(cfg.circle, pairs), _by_pairs(cfg.angle, pairs))
-        return jnp.min(separation(pair), axis=-1)
-    return gamma_distance(cfg.circle[..., 0], cfg.angle[..., 0],
-                          cfg.circle[..., 1], cfg.angle[..., 1])
+    pairs = robot_pairs(np.shape(cfg.angle)[-1])
+    circle, angle = _by_pairs(cfg.circle, pairs), _by_pairs(cfg.angle, pairs)
+    d = gamma_distance(circle[..., 0], angle[..., 0], circle[..., 1], angle[..., 1])
+    return jnp.min(d, axis=-1, initial=jnp.inf)
 
 
 @eager_jit()
 def linear_min_separation(circle: Circles, start: Angles, end: Angles) -> Scalar:
     """Exact minimum separation of the robots while each moves linearly in θ on its circle.
 
-    For k ≠ 2 robots the minimum over every pair of the two-robot value below (+∞ for one
-    robot).
+    The minimum over every pair of robots of the two-robot value below (+∞ for one robot).
 
     Each robot goes from ``start`` to ``end`` (angles in [0, 1], not crossing v inside the move;
     θ = 1 is v reached from above), both at proportional speed. On different circles the
@@ -502,13 +504,8 @@ def linear_min_separation(circle: Circles, start: Angles, end: Angles) -> Scalar
     Returns:
         float ``(*batch,)``, 0 where the move collides.
     """
-    k = np.shape(start)[-1]
-    if k != 2:
-        pairs = robot_pairs(k)
-        if not len(pairs):
-            return jnp.full(np.shape(start)[:-1], jnp.inf, jnp.result_type(start))
-        return jnp.min(linear_min_separation(*(_by_pairs(x, pairs) for x in (circle, start, end))),
-                       axis=-1)
+    pairs = robot_pairs(np.shape(start)[-1])
+    circle, start, end = (_by_pairs(x, pairs) for x in (circle, start, end))
     ends = jnp.minimum(
         gamma_distance(circle[..., 0], start[..., 0], circle[..., 1], start[..., 1]),
         gamma_distance(circle[..., 0], end[..., 0], circle[..., 1], end[..., 1]),
@@ -518,7 +515,7 @@ def linear_min_separation(circle: Circles, start: Angles, end: Angles) -> Scalar
     d1 = end[..., 0] - end[..., 1]
     crosses = jnp.floor(jnp.minimum(d0, d1)) < jnp.floor(jnp.maximum(d0, d1))
     same = circle[..., 0] == circle[..., 1]
-    return jnp.where(same & crosses, 0.0, ends)
+    return jnp.min(jnp.where(same & crosses, 0.0, ends), axis=-1, initial=jnp.inf)
 
 
 @eager_jit()

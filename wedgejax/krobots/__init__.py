@@ -9,17 +9,17 @@ The planner is :class:`wedgejax.GraphPlanner`, the default of :func:`wedgejax.pl
 ``plan_k`` and the other ``*_k`` functions run it for every k, two robots included.
 """
 
-from ._api import KPlan, domain_k, is_vertex_k, path_at_k, plan_k, plan_paths_k, sample_k
-from ._config import CYCLIC_ORDER, format_k, parse_k, status_k, validate_k
-from ._explain import describe_vertex, explain_k
-from ._graph import Graph, count_edges, count_vertices, graph, vertex_index
-from ._homology import (
+from .._homology import (
     betti_numbers,
     gal_euler_characteristics,
     graph_betti_numbers,
     topological_complexity,
     wedge_euler_characteristic,
 )
+from ._api import KPlan, domain_k, is_vertex_k, path_at_k, plan_k, plan_paths_k, sample_k
+from ._config import CYCLIC_ORDER, format_k, parse_k, status_k, validate_k
+from ._explain import describe_vertex, explain_k
+from ._graph import Graph, count_edges, count_vertices, graph, vertex_index
 from ._retract import homotopy_k, locate, normalized_distance, retract_k
 from ._routes import ROUTE_TABLE_MAX_VERTICES, Routes, route_tables
 

@@ -18,7 +18,7 @@ import numpy as np
 from ._graph import graph
 from ._routes import route_tables
 
-__all__ = ["cycle_tables", "arc_segments"]
+__all__ = ["cycle_tables", "arc_segments", "coordinate"]
 
 
 @functools.cache
@@ -45,7 +45,7 @@ def cycle_tables(n_robots: int) -> tuple[np.ndarray, np.ndarray]:
     return position, cycle
 
 
-def _coordinate(edge, s, n_robots):
+def coordinate(edge, s, n_robots):
     """x ∈ [0, 2k) of the point at parameter s on ``edge`` (the edge between positions p and
     p + 1 of its cycle covers [p, p + 1])."""
     g = graph(1, n_robots)
@@ -68,8 +68,8 @@ def arc_segments(edge_i, s_i, edge_f, s_f, component, n_robots: int, dtype):
     size = 2 * n_robots
     _, cycle = cycle_tables(n_robots)
     position = jnp.asarray(cycle_tables(n_robots)[0])
-    x_i = _coordinate(edge_i, s_i, n_robots)
-    x_f = _coordinate(edge_f, s_f, n_robots)
+    x_i = coordinate(edge_i, s_i, n_robots)
+    x_f = coordinate(edge_f, s_f, n_robots)
     d = jnp.mod(x_f - x_i, size)
     rule = (d == n_robots).astype(jnp.int32)
     step = jnp.where(d <= n_robots, 1.0, -1.0).astype(dtype)

@@ -28,6 +28,8 @@ import math
 import jax
 import numpy as np
 
+from .._space import lead
+
 __all__ = ["Graph", "graph", "vertex_index", "count_vertices", "count_edges",
            "MAX_VERTICES"]
 
@@ -142,13 +144,14 @@ def _rank(circle, angle, active, n: int, xp, fact, binom):
     count = xp.sum(active, axis=-1)
     lower = np.tril(np.ones((k, k), bool), -1)                     # [a, b]: b < a
     later = pos[..., None, :] > pos[..., :, None]                  # [a, b]: pos_b > pos_a
-    lehmer = xp.sum(lower & later & both, axis=-1)
+    lehmer = xp.sum(lead(lower, later.ndim) & later & both, axis=-1)
     weight = fact[xp.clip(count[..., None] - 1 - pos, 0, k)]
     rank_perm = xp.sum(xp.where(active, lehmer * weight, 0), axis=-1)
-    on = active[..., None, :] & (circle[..., None, :] == np.arange(n)[:, None])
+    circles = lead(np.arange(n)[:, None], circle.ndim + 1)
+    on = active[..., None, :] & (circle[..., None, :] == circles)
     prefix = xp.cumsum(xp.sum(on, axis=-1), axis=-1)[..., : n - 1]
-    bars = prefix + np.arange(n - 1)
-    rank_comp = xp.sum(binom[bars, np.arange(1, n)], axis=-1)
+    bars = prefix + lead(np.arange(n - 1), prefix.ndim)
+    rank_comp = xp.sum(binom[bars, lead(np.arange(1, n), bars.ndim)], axis=-1)
     return rank_perm, rank_comp
 
 
@@ -180,7 +183,7 @@ def vertex_index(circle, angle, removed, n_circles: int, xp=np):
     # Integer ranks only: index tables (int64 in NumPy) meet int32 circles; promoting integers
     # to the wider one is exact, so this one computation allows it under strict promotion.
     with jax.numpy_dtype_promotion("standard"):
-        active = np.arange(k) != removed[..., None]
+        active = lead(np.arange(k), removed.ndim + 1) != removed[..., None]
         rank_perm, rank_comp = _rank(circle, angle, active, n, xp, fact, binom)
         num_empty = math.factorial(k) * math.comb(k + n - 1, n - 1)
         block = math.comb(k + n - 2, n - 1)

@@ -29,17 +29,17 @@ from __future__ import annotations
 import jax.numpy as jnp
 import numpy as np
 
-from .._space import Config, safe_divide
+from .._space import Config
 from .._status import Status
 from .._steps import FINAL, FIRST, MAIN, PRELIMINARY, THIRD
 from .._types import Array, Bool, Float
-from ._circle import arc_segments
+from ._circle import arc_segments, coordinate
 from ._config import CYCLIC_ORDER, raise_invalid, status_k
 from ._graph import graph
 from ._retract import edge_point, locate, wrap
 from ._routes import next_edge, route_tables
 
-__all__ = ["plan_fields", "raise_components", "vertex_point"]
+__all__ = ["plan_fields", "raise_components", "vertex_point", "antipodal_gap"]
 
 
 def _stand_in(n: int, k: int, dtype) -> Config:
@@ -122,17 +122,13 @@ def _segments(start: Config, goal: Config, n: int):
 
 
 def plan_fields(start: Config, goal: Config, n_circles: int) -> dict:
-    """The fields of :class:`~wedgejax.Plan` but its planner, for every pair (traceable)."""
+    """The arguments of :meth:`wedgejax.Plan.build` but the planner, for every pair
+    (traceable)."""
     segments, vertices, domain, code, on_vertex = _segments(start, goal, n_circles)
     circle, a, b = (jnp.stack(x, -2) for x in zip(*segments, strict=True))
-    steps = np.array([PRELIMINARY, FIRST, *[MAIN] * (len(segments) - 4), THIRD, FINAL],
-                     np.int32)
-    bad = (code != Status.OK)[..., None, None]
-    return dict(circle=circle.astype(jnp.int32), start=jnp.where(bad, jnp.nan, a),
-                end=jnp.where(bad, jnp.nan, b),
-                step=jnp.broadcast_to(jnp.asarray(steps), (*code.shape, len(segments))),
-                domain=domain, nodes=vertices.astype(jnp.int32),
-                states=jnp.where(on_vertex, 0, 1).astype(jnp.int32), status=code)
+    steps = [PRELIMINARY, FIRST, *[MAIN] * (len(segments) - 4), THIRD, FINAL]
+    return dict(circle=circle, start=a, end=b, step=steps, status=code, domain=domain,
+                nodes=vertices, states=jnp.where(on_vertex, 0, 1))
 
 
 def raise_components(p, start: Config, goal: Config) -> None:
@@ -154,44 +150,10 @@ def vertex_point(cfg: Config, n_circles: int) -> Bool[Array, "*batch"]:
     return ((s == 0) | (s == 1)) & (status_k(cfg, n_circles) == Status.OK)
 
 
-def _evaluate(p, t: Float[Array, "*#batch K"]) -> Config:
-    """Positions at fractions t of the travelled length (exact P_i, P_f at t = 0, 1).
-
-    The sample at arc length s = t·L lies on the segment picked by one select per segment
-    boundary (segments of length 0 are skipped), at the fraction (s − begin)/length of it.
-    The robots' steps are summed one by one, in robot order: XLA's reduction over a short
-    axis associates differently with the batch size, and a pair's path must not depend on
-    the batch (or chunk) it is planned in.
-    """
-    steps = jnp.abs(p.end - p.start)
-    lengths = steps[..., 0]                                            # (*b, S)
-    for i in range(1, steps.shape[-1]):
-        lengths = lengths + steps[..., i]
-    cum_end = jnp.cumsum(lengths, -1)
-    s = (t * cum_end[..., -1:])[..., None]                             # (*b, K, 1)
-    num = p.circle.shape[-2]
-
-    def pick(x, j):                                                    # (*b, S, k) → (*b,1,k)
-        return x[..., j:j + 1, :]
-
-    circle, a0, a1 = pick(p.circle, 0), pick(p.start, 0), pick(p.end, 0)
-    inv = safe_divide(1.0, lengths)[..., None, None]
-    inv_len, begin = inv[..., 0, :, :], (cum_end - lengths)[..., 0, None, None]
-    for j in range(1, num):
-        on = cum_end[..., j - 1, None, None] <= s
-        circle = jnp.where(on, pick(p.circle, j), circle)
-        a0, a1 = jnp.where(on, pick(p.start, j), a0), jnp.where(on, pick(p.end, j), a1)
-        inv_len = jnp.where(on, inv[..., j, :, :], inv_len)
-        begin = jnp.where(on, (cum_end - lengths)[..., j, None, None], begin)
-    frac = jnp.clip(jnp.where(inv_len > 0, (s - begin) * inv_len, 0.0), 0.0, 1.0)
-    angle = a0 + frac * (a1 - a0)
-    angle = angle - jnp.floor(angle)
-    first, last = (t == 0)[..., None], (t == 1)[..., None]
-    angle = jnp.where(first, pick(p.start, 0), angle)
-    angle = jnp.where(last, jnp.mod(pick(p.end, num - 1), 1.0), angle)
-    circle = jnp.where(first, pick(p.circle, 0), jnp.where(last, pick(p.circle, num - 1),
-                                                             circle))
-    bad = ~p.valid[..., None, None]
-    return Config(jnp.where(bad, -1, circle), jnp.where(bad, jnp.nan, angle))
-
-
+def antipodal_gap(start: Config, goal: Config, n_robots: int) -> Float[Array, "*batch"]:
+    """n = 1: (x_f − x_i mod 2k) − k for the coordinates x of r(P_i), r(P_f) on their cycle of
+    G (0: antipodal, the closed rule of :func:`~._circle.arc_segments`)."""
+    edge_i, s_i = locate(start, 1)
+    edge_f, s_f = locate(goal, 1)
+    x_i, x_f = coordinate(edge_i, s_i, n_robots), coordinate(edge_f, s_f, n_robots)
+    return jnp.mod(x_f - x_i, 2 * n_robots) - n_robots

@@ -38,7 +38,7 @@ from __future__ import annotations
 import jax
 import jax.numpy as jnp
 
-from .._space import Config, below_one, safe_divide, vertex_distance
+from .._space import Config, below_one, lead, safe_divide, vertex_distance
 from .._types import Array, Float, Int
 from ._graph import graph, vertex_index
 
@@ -56,7 +56,8 @@ def normalized_distance(cfg: Config, n_circles: int) -> Float[Array, "*batch k"]
         float ``(*batch, k)``, 0 for a robot at v.
     """
     off = cfg.angle > 0
-    circles = jnp.arange(n_circles, dtype=cfg.circle.dtype)[:, None]
+    circles = jnp.arange(n_circles, dtype=cfg.circle.dtype).reshape(
+        (1,) * (cfg.circle.ndim - 1) + (n_circles, 1))
     on = (cfg.circle[..., None, :] == circles) & off[..., None, :]
     counts = jnp.sum(on, axis=-1)                                      # (*b, n)
     m = jnp.take_along_axis(counts, jnp.clip(cfg.circle, 0, n_circles - 1), axis=-1)
@@ -79,7 +80,7 @@ def locate(cfg: Config, n_circles: int) -> tuple[Int[Array, "*batch"], Float[Arr
     d = normalized_distance(cfg, n_circles)
     star = jnp.argmin(d, axis=-1).astype(jnp.int32)
     d1 = jnp.take_along_axis(d, star[..., None], -1)[..., 0]
-    is_star = jnp.arange(k, dtype=star.dtype) == star[..., None]
+    is_star = lead(jnp.arange(k, dtype=star.dtype), star.ndim + 1) == star[..., None]
     d2 = jnp.min(jnp.where(is_star, jnp.inf, d), axis=-1)
     # r* at v (d̃₁ = 0): d̃₁/d̃₂ = 0 has no gradient in d̃₂, so d̃₂ is detached there, which keeps
     # 0·∞ out of the backward pass (NaN when another robot is so near v that d̃₂² underflows).
@@ -145,6 +146,7 @@ def homotopy_k(cfg: Config, t: Float[Array, "*batch"] | float, n_circles: int) -
     edge, s = locate(cfg, n_circles)
     lifted = edge_point(edge, s, n_circles, cfg.angle.shape[-1], cfg.angle.dtype)
     t = jnp.asarray(t, cfg.angle.dtype)[..., None]
+    t = lead(t, max(t.ndim, cfg.angle.ndim))
     moved = jnp.where(t == 1, lifted, (1.0 - t) * cfg.angle + t * lifted)
     # A robot that r leaves in place stays exactly there: (1 − t)θ + tθ can round below the
     # smallest normal float, which XLA flushes to the vertex.

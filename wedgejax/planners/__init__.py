@@ -25,6 +25,7 @@ from ._api import (
 )
 from ._base import AbstractPlanner
 from ._default import default_planner
+from ._deform import homotopy, retract
 from ._graph import GraphPlanner
 from ._network import ANTIPODAL_TOL, NetworkPlanner
 
@@ -32,4 +33,5 @@ __all__ = [
     "AbstractPlanner", "NetworkPlanner", "GraphPlanner", "default_planner", "Plan",
     "plan", "sample", "path_at", "plan_paths", "plan_paths_chunked", "default_chunk",
     "domain", "is_node_point", "resolve_planner", "prepare", "ANTIPODAL_TOL",
+    "retract", "homotopy",
 ]

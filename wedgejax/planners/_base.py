@@ -3,17 +3,43 @@
 from __future__ import annotations
 
 import abc
+from collections.abc import Callable
 from typing import ClassVar
 
+import jax
 import jax.numpy as jnp
 
-from .._plan import Plan
-from .._space import Config
+from .._plan import Plan, evaluate_plan
+from .._space import Config, safe_divide
 from .._steps import times
 from .._types import Array, Bool, Float, Int
 from ..tracks import Wedge
 
-__all__ = ["AbstractPlanner"]
+__all__ = ["AbstractPlanner", "level_set_distance"]
+
+
+def level_set_distance(gap: Callable[[Config, Config], Float[Array, "*batch"]],
+                       start: Config, goal: Config) -> Float[Array, "*batch 2"]:
+    """Each endpoint's distance to the level set {gap = 0}, to first order.
+
+    |gap| / ‖∂gap/∂θ‖₁ with the gradient taken in the angles of P_i (column 0) or of P_f
+    (column 1): the ℓ₁ norm is the dual of the sup over robots that measures distances of
+    configurations (:func:`~wedgejax.config_distance`). Exact for a gap linear in the angles;
+    0 on the set, ``inf`` where the gap does not depend on that endpoint. ``gap`` must act
+    pair by pair (its value for one pair independent of the others).
+    """
+    value = gap(start, goal)
+
+    def slope(fn, angle):
+        grad = jax.grad(lambda a: jnp.sum(fn(a)))(angle)
+        return jnp.sum(jnp.abs(grad), axis=-1)
+
+    d_start = slope(lambda a: gap(Config(start.circle, a), goal), start.angle)
+    d_goal = slope(lambda a: gap(start, Config(goal.circle, a)), goal.angle)
+    size = jnp.abs(value)
+    cols = [jnp.where(size == 0, 0.0, safe_divide(size, s, default=jnp.inf))
+            for s in (d_start, d_goal)]
+    return jnp.stack(jnp.broadcast_arrays(*cols), -1).astype(start.angle.dtype)
 
 
 class AbstractPlanner(abc.ABC):
@@ -25,9 +51,13 @@ class AbstractPlanner(abc.ABC):
     one front door (shapes ``(*batch, k)`` broadcast together, int32 circles, float angles) and
     mark invalid pairs by a :class:`~wedgejax.Status` code instead of raising.
 
-    A subclass implements :meth:`plan` (the segments of each path) and :meth:`domain`, and
-    says where it may be discontinuous (:meth:`may_jump`); the others have defaults written
-    in terms of these.
+    A subclass is a frozen dataclass with a ``track`` field and a number of robots (a field
+    ``robots``, or a property for a planner of a fixed number such as the paper's two). It
+    implements :attr:`domain_names`, :meth:`plan` (the segments of each path, built with
+    :meth:`Plan.build`), :meth:`is_node_point`, :meth:`jump_distance` (where it may be
+    discontinuous) and :meth:`explain`; the others have defaults written in terms of these
+    (:meth:`domain` from the plan, :meth:`evaluate` by travelled length, …), which a planner
+    may override with faster kernels of its own.
 
     Attributes:
         track: the track the robots move on.
@@ -66,12 +96,14 @@ class AbstractPlanner(abc.ABC):
 
     @abc.abstractmethod
     def jump_distance(self, start: Config, goal: Config) -> Float[Array, "*batch 2"]:
-        """How far each endpoint is from the declared jump set J ⊂ X × X.
+        """How far each endpoint is from where moving it may make the path jump.
 
-        Column 0: the least distance P_i must move (P_f fixed) to reach J; column 1 the same
-        for P_f. 0 on J, ``inf`` where moving that endpoint alone never reaches it. Off J the
-        planner promises continuity; the analyzer tests it against J at its resolution δ
-        (a pair whose perturbed endpoint is within δ of J may jump).
+        Column 0: the distance from P_i to the nearest start at which the path, as a function
+        of the start alone (P_f held), may be discontinuous; column 1 the same for P_f with
+        P_i held. 0 there, ``inf`` where no such point exists. The declared jump set J is
+        where either column is 0 (:meth:`may_jump`). Off J the planner promises continuity;
+        the analyzer tests it against J at its resolution δ (a pair whose perturbed endpoint
+        is within δ of its part of J may jump).
         """
 
     def may_jump(self, start: Config, goal: Config) -> Bool[Array, "*batch"]:
@@ -80,18 +112,18 @@ class AbstractPlanner(abc.ABC):
 
     @abc.abstractmethod
     def explain(self, p: Plan) -> list[str]:
-        """Sentences describing one (unbatched, valid) plan, step by step."""
+        """Sentences describing one (unbatched, valid) plan: a first line about the pair (its
+        domain, where the main step starts and ends), then the moves, step by step."""
 
     # -- defaults ------------------------------------------------------------------------------
 
     def evaluate(self, p: Plan, t: Float[Array, "*#batch K"]) -> Config:
         """Positions ``(*batch, K, k)`` at fractions ``t`` of each path's travelled length.
 
-        Exact P_i at t = 0 and P_f at t = 1; NaN angles and circle −1 for an invalid plan.
+        Exact P_i at t = 0 and P_f at t = 1; NaN angles and circle −1 for an invalid plan
+        (:func:`~wedgejax._plan.evaluate_plan`).
         """
-        from ..krobots._planner import _evaluate
-
-        return _evaluate(p, t)
+        return evaluate_plan(p, t)
 
     def sample(self, p: Plan, num_samples: int) -> Config:
         """The paths sampled at t = j/(K − 1), ``(*batch, K, k)``."""
@@ -107,6 +139,18 @@ class AbstractPlanner(abc.ABC):
     def length(self, p: Plan) -> Float[Array, "*batch"]:
         """The travelled length of each path: Σ over segments and robots of |Δθ|."""
         return jnp.sum(jnp.abs(p.end - p.start), axis=(-2, -1))
+
+    retraction_uses_track: ClassVar[bool] = True
+    """Whether :meth:`retract` depends on the track (else ``wedgejax.retract`` works without
+    ``n_circles``, checking only that circles are ≥ 0)."""
+
+    def retract(self, cfg: Config) -> Config:
+        """The deformation retraction r(P) onto the planner's spine (N, G, …), unmasked."""
+        raise NotImplementedError(f"{type(self).__name__} defines no deformation retraction")
+
+    def homotopy(self, cfg: Config, t: Float[Array, "*#batch"] | float) -> Config:
+        """The deformation H_t from the identity (t = 0) to :meth:`retract` (t = 1), unmasked."""
+        raise NotImplementedError(f"{type(self).__name__} defines no deformation retraction")
 
     def check_pairs(self, p: Plan, start: Config, goal: Config) -> None:  # noqa: B027
         """Eagerly, after planning valid configurations: raise for a pair the planner refuses

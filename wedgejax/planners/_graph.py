@@ -10,7 +10,7 @@ from .._plan import Plan
 from .._space import Config
 from .._types import Array, Bool, Float, Int
 from ..tracks import Wedge
-from ._base import AbstractPlanner
+from ._base import AbstractPlanner, level_set_distance
 
 __all__ = ["GraphPlanner"]
 
@@ -53,7 +53,7 @@ class GraphPlanner(AbstractPlanner):
     def plan(self, start: Config, goal: Config) -> Plan:
         from ..krobots._planner import plan_fields
 
-        return Plan(**plan_fields(start, goal, self.track.n_circles), planner=self)
+        return Plan.build(**plan_fields(start, goal, self.track.n_circles), planner=self)
 
     def is_node_point(self, cfg: Config) -> Bool[Array, "*batch"]:
         from ..krobots._planner import vertex_point
@@ -66,15 +66,31 @@ class GraphPlanner(AbstractPlanner):
     def jump_distance(self, start: Config, goal: Config) -> Float[Array, "*batch 2"]:
         """J: a robot at v in P_i or P_f (n ≥ 2: u_i jumps between the v-vertex and the
         v-empty vertices around it); an endpoint's distance is its robots' least distance to
-        v. For n = 1, J is the closed domain (r(P_i), r(P_f) antipodal on their cycle of G):
-        0 there and ``inf`` elsewhere (no distance is computed)."""
+        v. For n = 1, J is the closed domain, r(P_i) and r(P_f) antipodal on their cycle of G
+        (their coordinates on the cycle k apart): the distance to it to first order
+        (:func:`~wedgejax.planners._base.level_set_distance`)."""
         if self.track.n_circles == 1:
-            on = self.domain(start, goal) == 1
-            far = jnp.where(on, 0.0, jnp.inf).astype(start.angle.dtype)
-            return jnp.stack([far, far], -1)
+            from ..krobots._planner import antipodal_gap
+
+            k = self.robots
+            dist = level_set_distance(lambda s, g: antipodal_gap(s, g, k), start, goal)
+            on = (self.domain(start, goal) == 1)[..., None]
+            return jnp.where(on, 0.0, dist)
         from ._network import at_v_distance
 
         return at_v_distance(start, goal)
+
+    def retract(self, cfg: Config) -> Config:
+        """r : Conf_k(Γ) → G (:func:`~wedgejax.krobots.retract_k`)."""
+        from ..krobots._retract import retract_k
+
+        return retract_k(cfg, self.track.n_circles)
+
+    def homotopy(self, cfg: Config, t: Float[Array, "*#batch"] | float) -> Config:
+        """H_t = (1 − t)·P + t·r(P) robot by robot (:func:`~wedgejax.krobots.homotopy_k`)."""
+        from ..krobots._retract import homotopy_k
+
+        return homotopy_k(cfg, t, self.track.n_circles)
 
     def explain(self, p: Plan) -> list[str]:
         from ..krobots._explain import explain_k

@@ -35,15 +35,15 @@ import numpy as np
 
 from .._network import NODE, classify, network
 from .._plan import Plan
+from .._retract import homotopy_unchecked, same_circle
 from .._retract import retract_unchecked as retract
-from .._retract import same_circle
-from .._routes import RoutePolicy, ZigzagRoutes, as_route, route_moves
+from .._routes import RoutePolicy, as_route, route_moves
 from .._space import Config, safe_divide, status, vertex_distance
 from .._status import Status
 from .._steps import FINAL, FIRST, MAIN, PRELIMINARY, THIRD, times
 from .._types import Array, Bool, Float, Int
 from ..tracks import Wedge
-from ._base import AbstractPlanner
+from ._base import AbstractPlanner, level_set_distance
 
 __all__ = ["NetworkPlanner", "ANTIPODAL_TOL", "at_v_distance"]
 
@@ -61,12 +61,12 @@ class NetworkPlanner(AbstractPlanner):
         track: the wedge of circles.
         route: the route policy between nodes (a :class:`~wedgejax.RoutePolicy`; a name of
             :data:`~wedgejax.ROUTES` or None, the default :func:`~wedgejax.default_route` of
-            the track, are turned into one). Default :class:`~wedgejax.ZigzagRoutes`, the
-            paper's zigzag circle for n = 3.
+            the track, are turned into one): by default the paper's zigzag circle for n = 3, the
+            shortest routes otherwise.
     """
 
     track: Wedge = Wedge(3)
-    route: RoutePolicy | str | None = ZigzagRoutes()     # a name or None: made a policy
+    route: RoutePolicy | str | None = None                # a name or None: made a policy
     name = "network"
     cpu_options = True                       # bitwise neutral here (tests/test_jit.py)
 
@@ -74,6 +74,12 @@ class NetworkPlanner(AbstractPlanner):
         if not isinstance(self.track, Wedge):
             raise TypeError(f"track must be a wedgejax.Wedge, got {type(self.track).__name__}")
         object.__setattr__(self, "route", as_route(self.route, self.track.n_circles))
+
+    @property
+    def policy(self) -> RoutePolicy:
+        """The route policy (``route`` after its conversion to a :class:`RoutePolicy`)."""
+        assert isinstance(self.route, RoutePolicy)
+        return self.route
         if self.track.n_circles > 1:
             _move_codes(self.track.n_circles)                # size checks
 
@@ -91,27 +97,19 @@ class NetworkPlanner(AbstractPlanner):
     def num_segments(self) -> int:
         """S: 7 for one circle, else 4 + the route policy's longest move list."""
         n = self.track.n_circles
-        return 7 if n == 1 else 4 + self.route.max_moves(n)
+        return 7 if n == 1 else 4 + self.policy.max_moves(n)
 
     def plan(self, start: Config, goal: Config) -> Plan:
         n = self.track.n_circles
-        segments, states, nodes, domain, code = _segments(start, goal, n, self.route)
+        segments, states, nodes, domain, code = _segments(start, goal, n, self.policy)
         circle, seg_start, seg_end = (jnp.stack(x, -2) for x in zip(*segments, strict=True))
-        steps = np.array([PRELIMINARY, FIRST, *([MAIN] * (len(segments) - 4)), THIRD, FINAL],
-                         np.int32)
-        bad = (code != Status.OK)[..., None, None]
-        nan = jnp.asarray(jnp.nan, seg_start.dtype)
-        return Plan(
-            circle=circle.astype(jnp.int32),
-            start=jnp.where(bad, nan, seg_start),
-            end=jnp.where(bad, nan, seg_end),
-            step=jnp.broadcast_to(jnp.asarray(steps), (*code.shape, len(segments))),
-            domain=domain, nodes=nodes, states=states, status=code, planner=self)
+        steps = [PRELIMINARY, FIRST, *([MAIN] * (len(segments) - 4)), THIRD, FINAL]
+        return Plan.build(circle, seg_start, seg_end, steps, code, domain, self, nodes, states)
 
     def paths(self, start: Config, goal: Config, num_samples: int
               ) -> tuple[Config, Int[Array, "*batch"]]:
         t = times(num_samples, start.angle.dtype)
-        segments, _, _, _, code = _segments(start, goal, self.track.n_circles, self.route)
+        segments, _, _, _, code = _segments(start, goal, self.track.n_circles, self.policy)
         return _evaluate_segments(segments, code == Status.OK, t), code
 
     def sample(self, p: Plan, num_samples: int) -> Config:
@@ -136,15 +134,24 @@ class NetworkPlanner(AbstractPlanner):
     def jump_distance(self, start: Config, goal: Config) -> Float[Array, "*batch 2"]:
         """J: a robot at v in P_i or P_f (n ≥ 2: CN jumps between a j-point and its
         neighbours); the distance of an endpoint is its robots' least distance to v. For
-        n = 1, J is the closed domain, r(P_i) and r(P_f) antipodal on D(1): both columns are
-        |d − ½| (d the difference of r(P_f) and r(P_i) along D(1), mod 1), 0 within
-        ``ANTIPODAL_TOL``."""
+        n = 1, J is the closed domain, r(P_i) and r(P_f) antipodal on D(1) (d − ½ = 0 with d
+        the difference of their θ_A, mod 1, within ``ANTIPODAL_TOL``): the distance to it to
+        first order (:func:`~wedgejax.planners._base.level_set_distance`)."""
         if self.track.n_circles == 1:
-            d = jnp.mod(retract(goal).angle[..., 0] - retract(start).angle[..., 0], 1.0)
-            gap = jnp.abs(d - 0.5)
-            gap = jnp.where(gap <= ANTIPODAL_TOL, 0.0, gap)
-            return jnp.stack([gap, gap], -1)
+            dist = level_set_distance(_antipodal_gap, start, goal)
+            on = jnp.abs(_antipodal_gap(start, goal)) <= ANTIPODAL_TOL
+            return jnp.where(on[..., None], 0.0, dist)
         return at_v_distance(start, goal)
+
+    retraction_uses_track = False
+
+    def retract(self, cfg: Config) -> Config:
+        """r : C²(Γ) → N, the paper's retraction (s.4.1): the same for every n."""
+        return retract(cfg)
+
+    def homotopy(self, cfg: Config, t: Float[Array, "*#batch"] | float) -> Config:
+        """H_t, both distances to v scaled by (1 − t) + t·λ."""
+        return homotopy_unchecked(cfg, t)
 
     def explain(self, p: Plan) -> list[str]:
         from .._explain import explain_network
@@ -297,6 +304,7 @@ def _evaluate_segments(segments: list[Segment], valid: Bool[Array, "*batch"],
     lengths = [jnp.abs(e[..., 0] - a[..., 0]) + jnp.abs(e[..., 1] - a[..., 1])
                for _, a, e in segments]
     cum_end = list(itertools.accumulate(lengths))
+    t = jnp.reshape(t, (1,) * (cum_end[-1].ndim + 1 - jnp.ndim(t)) + jnp.shape(t))
     s = (t * cum_end[-1][..., None])[..., None]                      # (*b, K, 1)
     circles, a0, a1 = packed(segments[0][0]), pair(segments[0][1]), pair(segments[0][2])
     inv_len, begin = scalar(safe_divide(1.0, lengths[0])), scalar(cum_end[0] - lengths[0])
@@ -318,7 +326,8 @@ def _evaluate_segments(segments: list[Segment], valid: Bool[Array, "*batch"],
     angle = jnp.where(last, pair(a_last - jnp.floor(a_last)), angle)
     circles = jnp.where(first, packed(c_first), circles)
     circles = jnp.where(last, packed(c_last), circles)
-    circle = (circles >> jnp.array([0, 16], jnp.int32)) & 0xFFFF     # unpack (A, B)
+    shifts = jnp.array([0, 16], jnp.int32).reshape((1,) * (circles.ndim - 1) + (2,))
+    circle = (circles >> shifts) & 0xFFFF                            # unpack (A, B)
     bad = ~scalar(valid)
     return Config(jnp.where(bad, -1, circle), jnp.where(bad, jnp.nan, angle))
 
@@ -330,6 +339,11 @@ def _node_point(cfg: Config, n_circles: int):
     state, _, _ = classify(retract(cfg), same_circle(cfg), n_circles)
     return state == NODE
 
+
+
+def _antipodal_gap(start: Config, goal: Config) -> Float[Array, "*batch"]:
+    """n = 1: d − ½, d = θ_A(r(P_f)) − θ_A(r(P_i)) mod 1 (0: antipodal on D(1))."""
+    return jnp.mod(retract(goal).angle[..., 0] - retract(start).angle[..., 0], 1.0) - 0.5
 
 
 def at_v_distance(start: Config, goal: Config) -> Float[Array, "*batch 2"]:

@@ -18,10 +18,10 @@ RULES = ("rule 1 (U'): neither start nor goal is a special point",
          "rule 3 (W'): both start and goal are special points")
 """Plain-words names of the planner's domains U', V', W' (legend entries)."""
 
-_NODE_POINT_WORDS = ("A special (node) point: one robot exactly at the junction v, or the two robots on "
-            "different circles at equal distance from v (a cross centre).")
-_NODE_POINT_WORDS_K = ("For k robots a special point is one whose retraction r(P) is a vertex of the "
-              "graph G: one robot exactly at v, or v empty with the two smallest normalized "
+_NODE_POINT_WORDS = ("A special (node) point: one robot exactly at the junction v, or the two "
+                     "robots on different circles at equal distance from v (a cross centre).")
+_NODE_POINT_WORDS_K = ("For k robots a special point is one whose retraction r(P) is a vertex of "
+              "the graph G: one robot exactly at v, or v empty with the two smallest normalized "
               "distances (m + 1)·min(θ, 1 − θ) to v equal (m the robots on that circle) or "
               "the smallest at least 1.")
 
@@ -52,6 +52,9 @@ _SCALING_WORDS = {
 }
 
 
+_NUMBER_WORDS = {1: "one robot", 2: "two robots", 3: "three robots", 4: "four robots"}
+
+
 def headline(summary: Mapping[str, Any]) -> tuple[str, str]:
     """The verdict of a run as (headline, sub-line), computed from :func:`summarize`'s numbers.
 
@@ -71,7 +74,7 @@ def headline(summary: Mapping[str, Any]) -> tuple[str, str]:
     line = (f"{tp:,} of {det:,} detected discontinuities lie on the predicted set; "
             f"precision {_num(summary['precision'])}, recall {_num(summary['recall'])}")
     n, k = summary.get("n_circles"), summary.get("n_robots", 2)
-    robots = "two robots" if k == 2 else f"{k} robots" if k != 1 else "one robot"
+    robots = _NUMBER_WORDS.get(k, f"{k} robots")
     who = f"{robots} on {n} circles" if n else f"{robots} on circles"
     pairs = f"Over {summary['samples']:,} start/goal pairs of {who} joined at one point v"
     fp, fn = det - tp, pred - tp

@@ -188,8 +188,8 @@ def traces(circles: np.ndarray, angles: np.ndarray, num_t: int = 17) -> np.ndarr
     """The homotopy traces t ↦ H_t(P), t ∈ [0, 1]: angles ``(num_t, P, 2)`` (circles unchanged)."""
     import jax.numpy as jnp
 
-    from .._retract import homotopy
     from .._space import Config
+    from ..planners import homotopy
 
     cfg = Config.of(circles, angles)
     t = jnp.linspace(0.0, 1.0, num_t)[:, None]
@@ -205,8 +205,8 @@ def square_grid_lines(i: int, j: int, lines: int = 9, num: int = 161, t: float =
     """
     import jax.numpy as jnp
 
-    from .._retract import homotopy
     from .._space import Config
+    from ..planners import homotopy
 
     u = np.linspace(0.0, 1.0, lines + 2)[1:-1]
     s = np.linspace(0.0, 1.0, num)

@@ -27,10 +27,9 @@ import jax.numpy as jnp
 import numpy as np
 from tqdm import tqdm
 
-from wedgejax import Status
+from wedgejax import Status, plan, plan_paths
 from wedgejax._differentiable import plan_length
 from wedgejax._optimal import discretization_bound, optimal_length
-from wedgejax import plan, plan_paths
 from wedgejax._refine import refine
 from wedgejax._space import Config, status
 

@@ -25,8 +25,8 @@ import jax.numpy as jnp
 import numpy as np
 import optax
 
-from wedgejax._differentiable import path_cost
 from wedgejax import domain
+from wedgejax._differentiable import path_cost
 from wedgejax._space import Config
 
 ROOT = Path(__file__).resolve().parents[1]

@@ -2,7 +2,9 @@
 
 - ``WEDGEJAX_X64=1`` runs the suite in float64.
 - JAX's dtype promotion is ``strict`` (``jax_numpy_dtype_promotion``): an implicit promotion
-  between array dtypes in the library is an error in the tests, as in equinox's suite.
+  between array dtypes in the library is an error in the tests, as in equinox's suite; so is
+  an implicit rank promotion (``jax_numpy_rank_promotion = "raise"``): operands of different
+  ranks are broadcast explicitly (``wedgejax._space.lead``).
 - A persistent compilation cache (``.pytest_cache/jax``; ``WEDGEJAX_TEST_CACHE=0`` turns it off,
   ``WEDGEJAX_TEST_CACHE=DIR`` moves it) lets a second run of the suite reuse the first run's
   compiled kernels; child Python processes share it (the ``subprocess_env`` fixture). The
@@ -58,6 +60,7 @@ if os.environ.get("WEDGEJAX_X64", "0") == "1":
     jax.config.update("jax_enable_x64", True)
 
 jax.config.update("jax_numpy_dtype_promotion", "strict")
+jax.config.update("jax_numpy_rank_promotion", "raise")
 
 # The command line's own cache in the user's cache folder is never written by the tests.
 os.environ["WEDGEJAX_CACHE"] = "0"

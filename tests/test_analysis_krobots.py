@@ -107,13 +107,14 @@ def test_restricted_moves_keep_ties_exactly() -> None:
     """At a v-empty vertex preimage the follower keeps d̃₁ = d̃₂: still a node point."""
     s, _ = targeted_pairs("cross", NUM, 6, n_robots=3)
     node = np.asarray(node_point(s, 3)) & np.all(np.asarray(s.angle) > 0, -1)
-    _, follower, _, _ = tie(s, 3)
+    follower = tie(s, 3).follower
     cross = node & (np.asarray(follower) >= 0)          # a node point off v: mostly a tie
     assert cross.sum() >= NUM // 2 - 10 and cross.sum() >= node.sum() - 5
     kind = jnp.where(jnp.asarray(cross), CROSS_CENTER, 0)
-    step = jnp.asarray(np.random.default_rng(0).uniform(-1, 1, (NUM, 3)), jnp.float32)
-    moved, leaves, _ = move(s, step, s.circle, jnp.full((NUM,), 1e-4, jnp.float32), kind,
-                            True, float(jnp.finfo(jnp.float32).eps), tie(s, 3))
+    dtype = s.angle.dtype
+    step = jnp.asarray(np.random.default_rng(0).uniform(-1, 1, (NUM, 3)), dtype)
+    moved, leaves, _ = move(s, step, s.circle, jnp.full((NUM,), 1e-4, dtype), kind,
+                            True, float(jnp.finfo(dtype).eps), tie(s, 3))
     assert not np.asarray(leaves)[cross].any()
     assert np.asarray(node_point(moved, 3))[cross].all()
     # The follower moves (m_l + 1)/(m_f + 1) ≤ (k + 1)/2 times as far as the leader.
@@ -123,10 +124,11 @@ def test_restricted_moves_keep_ties_exactly() -> None:
 def test_a_move_past_a_third_robot_is_blocked() -> None:
     """Pairwise blocking: A passing C on circle 1 blocks; B alone moving does not."""
     cfg = parse_k("A=1:0.3,B=2:0.6,C=1:0.30005")
-    kind, q = jnp.asarray(0), float(jnp.finfo(jnp.float32).eps)
+    dtype = cfg.angle.dtype
+    kind, q = jnp.asarray(0), float(jnp.finfo(dtype).eps)
     for robot, blocked in ((0, True), (1, False), (2, False)):
-        step = jnp.zeros(3, jnp.float32).at[robot].set(1.0)
-        _, _, b = move(cfg, step, cfg.circle, jnp.asarray(1e-3, jnp.float32), kind, False, q)
+        step = jnp.zeros(3, dtype).at[robot].set(1.0)
+        _, _, b = move(cfg, step, cfg.circle, jnp.asarray(1e-3, dtype), kind, False, q)
         assert bool(b) == blocked, robot
 
 

@@ -18,8 +18,8 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from wedgejax._cli import main
 from wedgejax import domain, is_node_point, plan_paths
+from wedgejax._cli import main
 from wedgejax._space import Config, collides, config_distance, status, vertex_distance
 from wedgejax.analysis import (
     AXIS_CIRCLES,
@@ -349,7 +349,7 @@ def test_generic_pairs_plan_each_distinct_pair_once() -> None:
     """Off v the axis moves onto the second circle repeat the first: 25 of 41 rows a pair."""
     s, g = random_pairs(CHUNK, 5)
     s, g = (Config(c.circle, 0.01 + 0.98 * c.angle) for c in (s, g))      # all robots off v
-    starts, _, target, base, needed, ok, _ = _perturb_jit(
+    starts, _, target, base, needed, ok = _perturb_jit(
         s, g, jnp.arange(CHUNK, dtype=jnp.uint32), jax.random.PRNGKey(0), jnp.asarray(DELTAS),
         None, opts=AnalysisOptions(), layout=Layout(groups=1, reserve=CHUNK, planned=(0, 1)))
     assert int(needed[0]) == 0                       # no twin move lands elsewhere

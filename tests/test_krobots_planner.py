@@ -122,7 +122,7 @@ def test_gradients_match_central_differences(x64):
 
     def cost(angle):
         paths = sample_k(plan_k(wj.Config(start.circle, angle), goal, n, check=False), 33)
-        return jnp.sum(paths.angle * weights)
+        return jnp.sum(paths.angle * jnp.broadcast_to(weights, paths.angle.shape))
 
     grad = np.asarray(jax.jit(jax.grad(cost))(start.angle))
     assert np.isfinite(grad).all()

@@ -271,7 +271,8 @@ def test_one_function_chooses_the_code_by_the_number_of_robots():
 
 
 def test_the_robot_branch_check_sees_branches():
-    tree = ast.parse("def f(cfg):\n    k = cfg.angle.shape[-1]\n    return a() if k == 2 else b()\n")
+    code = "def f(cfg):\n    k = cfg.angle.shape[-1]\n    return a() if k == 2 else b()\n"
+    tree = ast.parse(code)
     node = next(n for n in ast.walk(tree) if isinstance(n, ast.IfExp))
     assert _asks_for_two_robots(node.test)
     assert not _asks_for_two_robots(ast.parse("k == 3").body[0].value)

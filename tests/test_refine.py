@@ -159,7 +159,7 @@ def test_invalid_and_straight_inputs_are_returned() -> None:
     # A uniform straight motion is already shortest: nothing shorter, the input comes back.
     s = jnp.linspace(0.0, 1.0, SAMPLES)[:, None]
     straight = Config(jnp.broadcast_to(jnp.array([0, 1]), (SAMPLES, 2)),
-                      jnp.array([0.1, 0.6]) + s * jnp.array([0.3, 0.2]))
+                      jnp.array([[0.1, 0.6]]) + s * jnp.array([[0.3, 0.2]]))
     res = refine(straight, max_steps=STEPS)
     assert int(res.status) == Status.KEPT_INPUT
     np.testing.assert_array_equal(res.paths.angle, straight.angle)

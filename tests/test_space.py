@@ -120,7 +120,7 @@ def test_linear_min_separation_is_exact(a0, a1, b0, b1, ca, cb):
     start, end = jnp.array([a0, b0]), jnp.array([a1, b1])
     exact = float(wj.linear_min_separation(circle, start, end))
     s = jnp.linspace(0, 1, 20001)[:, None]
-    path = start + s * (end - start)
+    path = start[None] + s * (end - start)[None]
     sampled = wj.gamma_distance(ca, path[:, 0], cb, path[:, 1])
     assert exact <= float(sampled.min()) + 1e-6
     assert float(sampled.min()) <= exact + 2 * float(jnp.abs(end - start).max()) / 20000 + 1e-6

@@ -435,6 +435,7 @@ def gamma_distance(circle1: Int[Numeric, "*#b"], angle1: Float[Numeric, "*#b"],
     Returns:
         float ``(*batch,)``, at most ½ on one circle and at most 1 across circles.
     """
+    circle1, angle1, circle2, angle2 = jnp.broadcast_arrays(circle1, angle1, circle2, angle2)
     diff = jnp.abs(angle1 - angle2)
     same = jnp.minimum(diff, 1.0 - diff)
     return jnp.where(circle1 == circle2, same, vertex_distance(angle1) + vertex_distance(angle2))

@@ -24,30 +24,40 @@ threshold on J cannot work: near (v, v) the map is continuous but steep (λ = ½
 up), so J(δ) is large there but still shrinks linearly with δ.
 
 **Restricted perturbations** (``restricted=True``) stay inside the pair's domain U', V', W'
-(paper s.6): a robot at v of a j-point preimage stays at v; at a cross-center preimage B follows
-A at the same distance to v (α = β kept exactly); no robot reaches or crosses v; directions that
-leave the domain anyway are discarded.
+(paper s.6): a robot at v of a j-point preimage stays at v; at another node point the tie
+d̃₁ = d̃₂ of the two least normalized distances is kept exactly (at a two-robot cross-center
+preimage B follows A at the same distance to v, α = β), and without a tie the robots at d̃ = 1
+stay (one robot: at its pole); no robot reaches or crosses v; directions that leave the
+planner's domain anyway are discarded.
 
-**Predicted set** (for precision and recall only): a perturbed endpoint with a robot within δ_2
-of v, i.e. within δ_2 of the true discontinuity set "a robot at v" — the detector's resolution,
-since an axis move carries a robot that close across v (a move that stops short of v never
-lands on it by rounding); on the slice grids this is exactly θ = 0.
+**Predicted set** (for precision and recall only): the planner's own declared jump set J
+(:meth:`~wedgejax.AbstractPlanner.jump_distance`) at the detector's resolution — a valid pair
+with a perturbed endpoint within δ_2 of J. For both default planners on n ≥ 2 circles J is
+"a robot at v", so this is a perturbed endpoint with a robot within δ_2 of v (an axis move
+carries a robot that close across v; a move that stops short of v never lands on it by
+rounding); on the slice grids this is exactly θ = 0. On one circle the planners declare the
+antipodal pairs instead (v is an ordinary point of S¹).
 
-**k robots.** Every Config has k ≥ 1 robots on its last axis (``AnalysisOptions.n_robots``,
-``run_analysis(..., n_robots=k)``, ``wedgejax analyze --robots k``). k = 2 is the paper's
-planner with its node points and domains, bit for bit as before; any other k uses
-:func:`~wedgejax.krobots.plan_paths_k` and the graph G of :mod:`wedgejax.krobots` (``_model``):
-the node points are the preimages of vertices of G (a robot at v, or v empty with the two least
-normalized distances tied or the least ≥ 1), and a restricted move at a tie keeps it exactly.
-The directions are the axis moves of every robot (2·k·axis_circles per perturbed endpoint) and
-the random ones; a move is blocked when any pair of robots could collide along it.
+**Planners.** The analyzer measures any :class:`~wedgejax.AbstractPlanner`
+(``AnalysisOptions.planner``, ``analyze_pairs(..., planner=P)``, ``run_analysis(...,
+planner=P)``); by default :func:`~wedgejax.default_planner` of ``Wedge(n_circles)`` and the
+Configs' k robots (k ≥ 1, the last axis: ``n_robots=k``, ``wedgejax analyze --robots k``),
+the paper's :class:`~wedgejax.NetworkPlanner` for two robots, bit for bit as before, the
+:class:`~wedgejax.GraphPlanner` otherwise. Every question of the model goes to the planner
+(``_model``): validity, node points, domains and the declared jump set. From the geometry of
+Γ the analyzer adds the endpoint kinds (exactly one robot at v, another node point) and, for
+the restricted moves, the ties d̃₁ = d̃₂ of the normalized distances, kept exactly (for two
+robots at a cross-center preimage, α = β). The directions are the axis moves of every robot
+(2·k·axis_circles per perturbed endpoint) and the random ones; a move is blocked when any
+pair of robots could collide along it.
 
-Modules: ``_options`` (:class:`AnalysisOptions`), ``_model`` (validity, node points and
-domains of the planner for k robots), ``_directions``, ``_moves`` (the perturbation
-moves), ``_kernel`` (the jitted chunk stages), ``_runner`` (chunks over devices, the adaptive
-measurement), ``_result`` (:class:`AnalysisResult`, :func:`summarize`), ``_measure``
-(:func:`jump`, :func:`analyze_pairs`), ``_sampling``, ``_checkpoint`` (the output folder),
-``_distributed``, ``_job`` (:func:`run_analysis`), ``_command`` (``wedgejax analyze``). Nothing
+Modules: ``_options`` (:class:`AnalysisOptions`), ``_model`` (what the analyzer asks the
+planner: validity, node points, domains, the declared jump set), ``_directions``, ``_moves``
+(the perturbation moves), ``_kernel`` (the jitted chunk stages), ``_runner`` (chunks over
+devices, the adaptive measurement), ``_result`` (:class:`AnalysisResult`, :func:`summarize`),
+``_measure`` (:func:`jump`, :func:`analyze_pairs`), ``_sampling``, ``_checkpoint`` (the output
+folder), ``_distributed``, ``_job`` (:func:`run_analysis`), ``_command`` (``wedgejax
+analyze``). Nothing
 here draws: the maps are :mod:`wedgejax.render.maps`'s.
 """
 

@@ -31,13 +31,13 @@ def _integer(low: int, high: int | None = None):
 
 
 class _Default(int):
-    """An option's default for two robots, told apart from the same value typed in: for other
-    numbers of robots it is replaced by :data:`K_ROBOT_DEFAULTS`."""
+    """An option's default for the paper's planner (two robots), told apart from the same value
+    typed in: for the other planners it is replaced by :data:`K_ROBOT_DEFAULTS`."""
 
 
 K_ROBOT_DEFAULTS = {"resolution": 96, "pairs": 50_000, "targeted": 4096}
-"""The sizes of ``wedgejax analyze --robots k`` for k ≠ 2 where none is given: the default run
-for k = 3 finishes in a few minutes on two cores (docs/analyzer.md)."""
+"""The sizes of ``wedgejax analyze --robots k`` for k ≠ 2 (the graph planner) where none is
+given: the default run for k = 3 finishes in a few minutes on two cores (docs/analyzer.md)."""
 
 
 def configure(sub: argparse._SubParsersAction) -> argparse.ArgumentParser:
@@ -147,10 +147,12 @@ def _run_locked(args: argparse.Namespace) -> int:
     """:func:`run` while this process holds the output folder's write lock."""
     from ._checkpoint import RunFolder
     from ._job import run_analysis
+    from ._model import paper_planner, resolve
     from ._options import AnalysisOptions
 
     try:
-        sizes = {name: K_ROBOT_DEFAULTS[name] if args.robots != 2
+        paper = paper_planner(resolve(None, args.circles, args.robots))
+        sizes = {name: K_ROBOT_DEFAULTS[name] if not paper
                  and isinstance(getattr(args, name), _Default) else int(getattr(args, name))
                  for name in K_ROBOT_DEFAULTS}
         run_ = run_analysis(args.out, sizes["resolution"], sizes["pairs"], args.seed,

@@ -98,7 +98,7 @@ def make_directions(key, num_random: int = 4, n_circles: int = 3,
                 for sign in (1.0, -1.0):
                     axis_steps.append(jnp.zeros((2, k), dtype).at[e, r].set(sign))
                     axis_circle.append(jnp.mod(circles[0] + j, n_circles))
-    mask = jnp.asarray(perturb, dtype)[:, None]                      # (endpoint, 1)
+    mask = jnp.asarray(perturb, dtype)[None, :, None]                # (1, endpoint, 1)
     u = (2.0 * draw[1:1 + num_random] - 1.0) * mask
     u = u / jnp.max(jnp.abs(u), axis=(-2, -1), keepdims=True)
     step = jnp.concatenate([jnp.stack(axis_steps), u]) if axis_steps else u

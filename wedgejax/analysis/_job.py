@@ -27,11 +27,12 @@ import numpy as np
 from .. import _progress
 from .._space import Config
 from ..krobots._config import LETTERS
+from ..planners import AbstractPlanner
 from . import _distributed, _sampling
 from ._checkpoint import RunFolder
 from ._measure import PathsFn, default_paths_fn, jump
-from ._model import parse
-from ._options import AnalysisOptions
+from ._model import paper_planner, parse, resolve
+from ._options import OMITTED_AT_DEFAULT, AnalysisOptions, given
 from ._result import AnalysisResult, Tally
 from ._runner import run_chunks
 from ._seed import key_of
@@ -50,18 +51,23 @@ SCALING_PAIRS = {
 _TIE = "v-empty vertex (d̃₁ = d̃₂)"
 
 
-def scaling_pairs(n_robots: int = 2) -> dict[str, tuple[str, str]]:
+def scaling_pairs(n_robots: int = 2, *, planner: AbstractPlanner | None = None
+                  ) -> dict[str, tuple[str, str]]:
     """The scaling figure's named pairs for k robots (circles 1 and 2 only: any n ≥ 2).
 
-    k = 2: :data:`SCALING_PAIRS`. Otherwise robots A and B are placed as there and robot
-    i ≥ 2 sits on circle 2 − (i mod 2) (from 1), 0.4 to 0.6 of a turn from v, in both
-    endpoints; the cross center becomes a tie of the two least normalized distances
-    (``"v-empty vertex (d̃₁ = d̃₂)"``), with A and B at distances (m_B + 1)/64 and
-    (m_A + 1)/64 from v (exact in binary floating point), and k = 1 keeps robot A alone (the
-    tie pair becomes A at its pole).
+    For the paper's planner (two robots, the default:
+    :func:`~wedgejax.analysis._model.paper_planner`) :data:`SCALING_PAIRS`. For the others
+    robots A and B are placed as there and robot i ≥ 2 sits on circle 2 − (i mod 2) (from 1),
+    0.4 to 0.6 of a turn from v, in both endpoints; the cross center becomes a tie of the two
+    least normalized distances (``"v-empty vertex (d̃₁ = d̃₂)"``), with A and B at distances
+    (m_B + 1)/64 and (m_A + 1)/64 from v (exact in binary floating point), and k = 1 keeps
+    robot A alone (the tie pair becomes A at its pole).
+
+    Raises:
+        ValueError: a planner for another number of robots.
     """
     k = int(n_robots)
-    if k == 2:
+    if paper_planner(resolve(planner, n_robots=k)):
         return dict(SCALING_PAIRS)
     per = [sum(1 for i in range(2, k) if 2 - i % 2 == c) for c in (1, 2)]
     extra, seen = [], [0, 0]
@@ -147,45 +153,49 @@ def _host(c: Config) -> Config:
     return Config(np.asarray(c.circle), np.asarray(c.angle))
 
 
-def _drawn(kind: str, key, n: int, width: int, k: int
+def _drawn(kind: str, key, width: int, planner: AbstractPlanner
            ) -> Callable[[int, int], tuple[Config, Config]]:
     """Pairs ``lo … hi − 1`` (at most ``width``) of a sampler, drawn ``width`` at a time (one
     compiled shape; a pair depends only on its index)."""
-    robots = {} if k == 2 else {"n_robots": k}
 
     def pairs(lo: int, hi: int) -> tuple[Config, Config]:
         if kind == "random":
-            s, g = _sampling.random_pairs(width, key, n, index_offset=lo, **robots)
+            s, g = _sampling.random_pairs(width, key, index_offset=lo, planner=planner)
         else:
-            s, g = _sampling.targeted_pairs(kind, width, key, n, index_offset=lo, **robots)
+            s, g = _sampling.targeted_pairs(kind, width, key, index_offset=lo, planner=planner)
         return _host(s)[:hi - lo], _host(g)[:hi - lo]
     return pairs
 
 
-def _slices(resolution: int, n: int, k: int, node_slice: bool
+def _slices(resolution: int, planner: AbstractPlanner, node_slice: bool
             ) -> dict[str, tuple[str, int]]:
     """The slices of a run: name → (P_f text, resolution); none for one robot."""
-    if k < 2:
+    if planner.robots < 2:
         return {}
-    generic, node, _ = _sampling.slice_configs(k, n)
+    generic, node, _ = _sampling.slice_configs(planner.robots, planner.track.n_circles,
+                                               planner=planner)
     slices = {"slice": (generic, resolution)}
     if node_slice:
         slices["node_slice"] = (node, max(1, resolution // 2))
     return slices
 
 
-def slice_axes(k: int, n: int) -> _sampling.SliceAxes | None:
-    """The axes of a run's slices for k > 2 robots (A and B vary); None for two robots, and for
-    one (a run of one robot has no slices)."""
-    return None if k <= 2 else _sampling.SliceAxes((0, 1), _sampling.slice_configs(k, n)[2])
+def slice_axes(k: int, n: int, planner: AbstractPlanner | None = None
+               ) -> _sampling.SliceAxes | None:
+    """The axes of a run's slices where robots other than A and B stay fixed (k > 2: A and B
+    vary); None where A and B are all the robots, and for one robot (no slices)."""
+    fixed = _sampling.slice_configs(k, n, planner=planner)[2] if k >= 2 else ""
+    return _sampling.SliceAxes((0, 1), fixed) if fixed else None
 
 
-def _groups(resolution: int, pairs: int, targeted: int, n: int, node_slice: bool, key,
-            width: int, k: int = 2) -> tuple[list[_Group], dict[str, tuple[str, int]]]:
+def _groups(resolution: int, pairs: int, targeted: int, planner: AbstractPlanner,
+            node_slice: bool, key, width: int
+            ) -> tuple[list[_Group], dict[str, tuple[str, int]]]:
     """The sample groups of :func:`run_analysis` and the slices among them."""
     k_random, k_target = jax.random.split(key)
-    slices = _slices(resolution, n, k, node_slice)
-    axes = slice_axes(k, n)
+    n = planner.track.n_circles
+    slices = _slices(resolution, planner, node_slice)
+    axes = slice_axes(planner.robots, n, planner)
     groups = []
     for name, (text, res) in slices.items():
         goal = parse(text)
@@ -198,11 +208,11 @@ def _groups(resolution: int, pairs: int, targeted: int, n: int, node_slice: bool
 
         groups.append(_Group(name, s.shape[0], "start", False, grid))
     groups.append(_Group("random", pairs, "both", False,
-                         _drawn("random", k_random, n, max(1, min(width, pairs)), k)))
+                         _drawn("random", k_random, max(1, min(width, pairs)), planner)))
     for t, kind in enumerate(_sampling.TARGETS):
         groups.append(_Group(kind, targeted, "both", kind in ("U", "V", "W"),
-                             _drawn(kind, jax.random.fold_in(k_target, t), n,
-                                    max(1, min(width, targeted)), k)))
+                             _drawn(kind, jax.random.fold_in(k_target, t),
+                                    max(1, min(width, targeted)), planner)))
     return groups, slices
 
 
@@ -217,19 +227,24 @@ def _fixed_start(goal: Config, fixed: str) -> Config:
     return Config.of(circle, angle.astype(np.asarray(goal.angle).dtype))
 
 
-def _check_sizes(resolution: int, pairs: int, targeted: int, seed: int, n: int, k: int = 2
-                 ) -> None:
+def _check_sizes(resolution: int, pairs: int, targeted: int, seed: int, n: int | None,
+                 k: int | None) -> None:
+    """The sizes of a run (n and k where given)."""
     for name, value, low in (("resolution", resolution, 1), ("pairs", pairs, 0),
                              ("targeted", targeted, 0), ("n_circles", n, 2),
                              ("n_robots", k, 1)):
+        if value is None and name in ("n_circles", "n_robots"):
+            continue
         if not isinstance(value, int | np.integer) or isinstance(value, bool) or value < low:
             raise ValueError(f"{name} must be an integer >= {low}, got {value!r}")
     if max(pairs, targeted) >= 2**32:
         raise ValueError("pairs are indexed by 32-bit integers: pass fewer than 2**32 a group")
     if not isinstance(seed, int | np.integer) or not -2**63 <= seed < 2**63:
         raise ValueError(f"seed must be an integer in -2**63 … 2**63 - 1, got {seed!r}")
-    if k > 26:
+    if k is not None and k > 26:
         raise ValueError(f"robots are lettered A … Z: pass at most 26, got {k}")
+    if n is None or k is None:
+        return
     side = n * resolution
     need = BYTES_PER_SLICE_PAIR * (side**2 + (n * max(1, resolution // 2))**2) * k // 2
     have = os.sysconf("SC_PHYS_PAGES") * os.sysconf("SC_PAGE_SIZE")
@@ -237,6 +252,16 @@ def _check_sizes(resolution: int, pairs: int, targeted: int, seed: int, n: int, 
         raise ValueError(f"resolution {resolution} needs about {need / 2**30:,.0f} GiB for its "
                          f"{side**2:,}-pixel slices, more than this machine's "
                          f"{have / 2**30:,.0f} GiB: lower the resolution")
+
+
+def _run_options(options: AnalysisOptions | None, sizes: tuple[int, int, int, int],
+                 changes: dict[str, Any]) -> AnalysisOptions:
+    """A run's options: ``changes`` on ``options`` (default adaptive); the sizes checked with
+    the n and k given, then with the options'."""
+    _check_sizes(*sizes, changes.get("n_circles"), changes.get("n_robots"))
+    options = (options or AnalysisOptions(adaptive=True)).replace(**changes)
+    _check_sizes(*sizes, options.n_circles, options.n_robots)
+    return options
 
 
 def _manifest(options: AnalysisOptions, paths_fn, **job: Any) -> dict[str, Any]:
@@ -335,9 +360,11 @@ def _summary(tallies: Mapping[str, Tally], groups: list[_Group], options: Analys
                    for name, t in tallies.items()},
         "scaling": sweep,
     })
-    if options.n_robots != 2:           # two-robot summaries stay those of earlier versions
-        summary["n_robots"] = options.n_robots
-        axes = slice_axes(options.n_robots, options.n_circles)
+    # The default planner's two-robot summaries stay those of earlier versions.
+    listed = {name: v for name, v in options.to_json().items() if name in OMITTED_AT_DEFAULT}
+    if listed:
+        summary.update(listed)
+        axes = slice_axes(options.n_robots, options.n_circles, options.resolved_planner)
         summary["slice_axes"] = {name: axes.label for name in slices} if axes else {}
     return summary
 
@@ -353,8 +380,9 @@ def _open(folder: RunFolder, restart: bool) -> str:
 
 
 def run_analysis(out: str | os.PathLike, resolution: int = 256, pairs: int = 10**6,
-                 seed: int = 0, n_circles: int = 3, *, n_robots: int = 2, targeted: int = 8192,
-                 options: AnalysisOptions | None = None, paths_fn: PathsFn | None = None,
+                 seed: int = 0, n_circles: int | None = None, *, n_robots: int | None = None,
+                 targeted: int = 8192, options: AnalysisOptions | None = None,
+                 paths_fn: PathsFn | None = None, planner: AbstractPlanner | None = None,
                  node_slice: bool = True, restart: bool = False, progress: bool = True,
                  segment_chunks: int = SEGMENT_CHUNKS, keep_chunks: bool = False,
                  **changes: Any) -> AnalysisRun:
@@ -372,11 +400,15 @@ def run_analysis(out: str | os.PathLike, resolution: int = 256, pairs: int = 10*
         resolution: grid points per square side of the slices.
         pairs: random pairs over X × X.
         seed: the seed of every random draw.
-        n_circles: the number n of circles.
-        n_robots: k, 1 … 26 (:func:`default_paths_fn`); a run never resumes with another k.
+        n_circles, n_robots: n ≥ 2 circles and k = 1 … 26 robots, shorthands for the
+            planner's track and robots (default the options', 3 and 2 unless they say
+            otherwise); a run never resumes with another k.
         targeted: pairs per targeted group.
-        options: the options (default ``AnalysisOptions(adaptive=True)``), n and k replaced.
-        paths_fn: the planner (default :func:`default_paths_fn`).
+        options: the options (default ``AnalysisOptions(adaptive=True)``), with the n, k and
+            planner given here.
+        paths_fn: the paths measured (default the planner's, :func:`default_paths_fn`).
+        planner: the planner analyzed (``options.planner``; default
+            :func:`~wedgejax.default_planner` of n and k); a run never resumes with another.
         node_slice: add the slice with a node-point P_f.
         restart: discard a run with other options found in ``out``.
         progress: a bar (terminal) or log lines per stage.
@@ -394,9 +426,8 @@ def run_analysis(out: str | os.PathLike, resolution: int = 256, pairs: int = 10*
         FolderLocked: another process is writing ``out`` (a ValueError naming it).
         OSError: the output folder cannot be written.
     """
-    _check_sizes(resolution, pairs, targeted, seed, n_circles, n_robots)
-    options = (options or AnalysisOptions(adaptive=True)).replace(n_circles=n_circles,
-                                                                  n_robots=n_robots, **changes)
+    options = _run_options(options, (resolution, pairs, targeted, seed), {
+        **given(n_circles=n_circles, n_robots=n_robots, planner=planner), **changes})
     segment = options.chunk_size * int(segment_chunks)
     job = dict(resolution=int(resolution), pairs=int(pairs), seed=int(seed),
                targeted=int(targeted), node_slice=bool(node_slice), segment_pairs=segment)
@@ -413,12 +444,14 @@ def _run_locked(folder: RunFolder, options: AnalysisOptions, job: dict[str, Any]
                 restart: bool, progress: bool, resolution: int, pairs: int, targeted: int,
                 seed: int, node_slice: bool, segment: int) -> AnalysisRun:
     """:func:`run_analysis` while this process holds the folder's write lock."""
-    n, k = options.n_circles, options.n_robots
+    k = options.n_robots
     k_samples, k_dirs = jax.random.split(key_of(seed))
-    groups, slices = _groups(resolution, pairs, targeted, n, node_slice, k_samples, segment, k)
+    groups, slices = _groups(resolution, pairs, targeted, options.resolved_planner, node_slice,
+                             k_samples, segment)
     disk, todo = _check_disk(folder, groups, segment, k, len(options.deltas))  # before writing
     state, pid = _open(folder, restart), jax.process_index()
-    paths_fn = default_paths_fn(options.num_samples, n, k) if paths_fn is None else paths_fn
+    paths_fn = default_paths_fn(options.num_samples, planner=options.resolved_planner) \
+        if paths_fn is None else paths_fn
     stages = _progress.Stages(len(groups) + 1, progress and pid == 0 and state != "done")
     if state == "resume":
         stages.line(_resume_line(folder, groups, segment))
@@ -495,21 +528,21 @@ def _conclude(folder: RunFolder, groups: list[_Group], slices: Mapping[str, tupl
     n, n_robots = options.n_circles, options.n_robots
     tallies, kept = _gather(folder, groups, job["segment_pairs"], slices,
                             tally=state != "done")
-    axes = slice_axes(n_robots, n)
+    axes = slice_axes(n_robots, n, options.resolved_planner)
     runs = {name: (kept[name], res, text) if axes is None else (kept[name], res, text, axes)
             for name, (text, res) in slices.items()}
     if state == "done":
         return AnalysisRun(folder.read_summary(), runs, state)
     t1 = time.perf_counter()
     with stages.stage("scaling", len(SCALING_PAIRS) * len(SCALING_DELTAS)) as stage:
-        sweep = scaling(scaling_pairs(n_robots), directions=options.directions,
+        sweep = scaling(scaling_pairs(n_robots, planner=options.resolved_planner),
+                        directions=options.directions,
                         key=jax.random.fold_in(k_dirs, len(groups)),
                         paths_fn=paths_fn, n_circles=n, axis_circles=options.axis_circles,
-                        chunk_size=options.chunk_size)
+                        chunk_size=options.chunk_size, planner=options.planner)
         stage.update(len(SCALING_PAIRS) * len(SCALING_DELTAS))
     timings["scaling"] = time.perf_counter() - t1
-    probe = Config.of([0, 1 % n], [0.25, 0.75]) if n_robots == 2 else Config.of(
-        np.arange(n_robots) % n, np.arange(1, n_robots + 1) / (n_robots + 2))
+    probe = Config.of(np.arange(n_robots) % n, np.arange(1, n_robots + 1) / (n_robots + 2))
     k = int(jax.eval_shape(paths_fn, probe, probe).angle.shape[-2])
     summary = _summary(tallies, groups, options, job, k, sweep, timings, slices)
     timings["total"] = time.perf_counter() - t0

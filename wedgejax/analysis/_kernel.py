@@ -27,11 +27,11 @@ import jax.numpy as jnp
 import numpy as np
 
 from .._jit import jit
-from .._space import Config, config_distance, vertex_distance
+from .._space import Config, config_distance, lead
 from .._status import Status
 from .._types import Array, Bool, Float, Int
 from ._directions import Directions, make_directions, twins
-from ._model import domain_of, endpoint_kind, status_of, tie
+from ._model import domain_of, endpoint_kind, jump_distance_of, status_of, tie
 from ._moves import move, restrict
 from ._options import CROSS_CENTER, AnalysisOptions
 
@@ -52,8 +52,8 @@ class Rows(NamedTuple):
     ``target`` ``(G, rows)``, the entry ``pair·nd + j`` of J(δ_j) a row's path counts for (−1: a
     base, padding, or a direction that does not count); ``base`` ``(G, rows)`` the row of that
     pair's base path; ``needed`` ``(G,)`` the reserve rows the group needs (more than the
-    reserve: plan the chunk again with more); ``ok`` ``(C, nd, D)`` the directions that count,
-    ``kinds`` ``(C, 2)`` the kinds of the endpoints."""
+    reserve: plan the chunk again with more); ``ok`` ``(C, nd, D)`` the directions that
+    count."""
 
     starts: Config
     goals: Config
@@ -61,11 +61,28 @@ class Rows(NamedTuple):
     base: Int[Array, "G rows"]
     needed: Int[Array, " G"]
     ok: Bool[Array, "C nd D"]
-    kinds: Int[Array, "C 2"]
+
+
+def _restricted_steps(start: Config, goal: Config, step, n: int, planner):
+    """The restricted steps (:func:`~wedgejax.analysis._moves.restrict`), the endpoint kinds
+    and the ties the moves keep."""
+    k = start.angle.shape[-1]
+    kinds = jnp.stack([endpoint_kind(start, planner), endpoint_kind(goal, planner)], -1)
+    at_v = jnp.stack([start.angle == 0, goal.angle == 0], 1)
+    ties = [tie(cfg, n) for cfg in (start, goal)]
+    robots = jnp.arange(k, dtype=jnp.int32)
+    derived = jnp.stack([robots[None, :] == t.follower[:, None] for t in ties], 1) \
+        & (kinds[..., None] == CROSS_CENTER)
+    held = jnp.stack([t.held for t in ties], 1)
+    return restrict(step, kinds, at_v, derived, held), kinds, ties
 
 
 def _moves(start: Config, goal: Config, index, key, deltas, explicit, opts: AnalysisOptions):
-    """Every moved copy ``(C, nd, D)`` of both endpoints, which count, and the endpoint kinds."""
+    """Every moved copy ``(C, nd, D)`` of both endpoints, and which count.
+
+    Free moves do not depend on the planner; restricted ones ask it for node points and
+    domains."""
+    planner = opts.resolved_planner
     dtype, c, n, k = start.angle.dtype, start.shape[0], opts.n_circles, opts.n_robots
     if explicit is None:
         keys = jax.vmap(jax.random.fold_in, (None, 0))(key, index)
@@ -75,28 +92,25 @@ def _moves(start: Config, goal: Config, index, key, deltas, explicit, opts: Anal
     else:
         dirs = jax.tree_util.tree_map(lambda x: jnp.broadcast_to(x, (c, *x.shape[-3:])),
                                       explicit)
-    kinds = jnp.stack([endpoint_kind(start, n), endpoint_kind(goal, n)], -1)
-    at_v = jnp.stack([start.angle == 0, goal.angle == 0], 1)
-    ties = None if k == 2 else [tie(cfg, n) for cfg in (start, goal)]
-    derived = None if ties is None else jnp.stack(
-        [(jnp.arange(k) == t[1][:, None]) for t in ties], 1) & (kinds[..., None] == CROSS_CENTER)
-    step = restrict(dirs.step, kinds, at_v, derived) if opts.restricted else dirs.step
-    step = step.astype(dtype) * jnp.asarray(opts.mask, dtype)[:, None]
+    step, kinds, ties = _restricted_steps(start, goal, dirs.step, n, planner) \
+        if opts.restricted else (dirs.step, None, None)
+    step = step.astype(dtype) * lead(jnp.asarray(opts.mask, dtype)[:, None], step.ndim)
     q = float(jnp.finfo(dtype).eps)
 
     def moved(cfg: Config, e: int):
         base = Config(cfg.circle[:, None, None, :], cfg.angle[:, None, None, :])
-        t = None if ties is None else tuple(x[:, None, None] for x in ties[e])
+        t = None if ties is None else tuple(x[:, None, None] for x in ties[e][:4])
+        kind = None if kinds is None else kinds[:, None, None, e]
         return move(base, step[:, None, :, e, :], dirs.circle[:, None, :, e, :],
-                    deltas[None, :, None], kinds[:, None, None, e], opts.restricted, q, t)
+                    deltas[None, :, None], kind, opts.restricted, q, t)
 
     (ps, leave_s, block_s), (pg, leave_g, block_g) = moved(start, 0), moved(goal, 1)
     ok = (status_of(ps, n) == Status.OK) & (status_of(pg, n) == Status.OK) & ~block_s \
         & ~block_g
     if opts.restricted:
         ok &= ~jnp.any(leave_s | leave_g, axis=-1)
-        ok &= domain_of(ps, pg, n) == domain_of(start, goal, n)[:, None, None]
-    return ps, pg, ok, kinds
+        ok &= domain_of(ps, pg, planner) == domain_of(start, goal, planner)[:, None, None]
+    return ps, pg, ok
 
 
 def _pack(fixed_s: Config, fixed_g: Config, twin_s: Config, twin_g: Config, fixed_target,
@@ -132,7 +146,7 @@ def perturb(start: Config, goal: Config, index, key, deltas, explicit: Direction
     planned (padded with copies of its first twin move, which count for nothing).
     """
     c, nd, k = start.shape[0], deltas.shape[0], start.angle.shape[-1]
-    ps, pg, ok, kinds = _moves(start, goal, index, key, deltas.astype(start.angle.dtype),
+    ps, pg, ok = _moves(start, goal, index, key, deltas.astype(start.angle.dtype),
                                explicit, opts)
     tw = twins(opts, explicit)
     fixed, twin_moves = np.flatnonzero(tw < 0), np.flatnonzero(tw >= 0)
@@ -148,7 +162,7 @@ def perturb(start: Config, goal: Config, index, key, deltas, explicit: Direction
     width = 1 + len(sel) * len(fixed)                                 # fixed rows of a pair
     per_group = c // layout.groups
     pair = jnp.arange(c, dtype=jnp.int32) % per_group                 # index in its group
-    entry = pair[:, None, None] * nd + jnp.asarray(sel, jnp.int32)[:, None]   # (C, np, 1)
+    entry = pair[:, None, None] * nd + jnp.asarray(sel, jnp.int32)[None, :, None]  # (C, np, 1)
     fixed_target = jnp.concatenate([jnp.full((c, 1), -1, jnp.int32),
                                     jnp.where(okp[:, :, fixed], entry, -1).reshape(c, -1)], 1)
     twin_target = jnp.where(planned, entry, -1).reshape(c, -1)        # (C, np·T)
@@ -170,13 +184,19 @@ def perturb(start: Config, goal: Config, index, key, deltas, explicit: Direction
             fixed_target, twin_target)))
     flat: tuple[Config, Config] = jax.tree_util.tree_map(lambda x: x.reshape(-1, k),
                                                          (s_rows, g_rows))
-    return Rows(*flat, target, base, needed, ok, kinds)
+    return Rows(*flat, target, base, needed, ok)
 
 
 def compare(start: Config, goal: Config, paths: Config, rows: Rows, deltas,
             opts: AnalysisOptions) -> dict[str, Array]:
     """Stage 3: J at each δ (NaN where not planned), validity, the predicted set, the domain,
-    the endpoint kinds and the directions counted, for a chunk ``(C,)``."""
+    the endpoint kinds and the directions counted, for a chunk ``(C,)``.
+
+    The predicted set is the planner's declared jump set J at the detector's resolution: a
+    valid pair whose perturbed endpoint is within δ_2 of J (``planner.jump_distance`` ≤ δ_2;
+    an axis move carries a robot that close to v across it). For both default planners on
+    n ≥ 2 circles J is "a robot at v": a perturbed endpoint with a robot within δ_2 of v."""
+    planner = opts.resolved_planner
     n, c, nd = opts.n_circles, start.shape[0], rows.ok.shape[1]
     groups, width = rows.target.shape
     samples, k = paths.angle.shape[-2:]
@@ -193,14 +213,12 @@ def compare(start: Config, goal: Config, paths: Config, rows: Rows, deltas,
     jumps = jax.vmap(group_jumps)(paths, rows.target, rows.base).reshape(c, nd)
     jumps = jnp.where(jnp.isneginf(jumps), jnp.nan, jumps)              # NaN propagates
     valid = (status_of(start, n) == Status.OK) & (status_of(goal, n) == Status.OK)
-    # Predicted: a perturbed endpoint with a robot within δ_2 of v (the detector's resolution:
-    # an axis move carries a robot that close across v), i.e. within δ_2 of a robot at v.
     d2 = deltas.astype(start.angle.dtype)[-1]
-    near = jnp.stack([jnp.any(vertex_distance(start.angle) <= d2, -1),
-                      jnp.any(vertex_distance(goal.angle) <= d2, -1)], 1)
-    predicted = jnp.any(near & jnp.asarray(opts.mask), -1)
+    near = jump_distance_of(start, goal, planner) <= d2                 # (C, 2)
+    predicted = jnp.any(near & jnp.asarray(opts.mask)[None, :], -1)
     return dict(jump=jumps, predicted=predicted & valid,
-                domain=domain_of(start, goal, n), kind=rows.kinds, valid=valid,
+                domain=domain_of(start, goal, planner), valid=valid,
+                kind=jnp.stack([endpoint_kind(start, planner), endpoint_kind(goal, planner)], -1),
                 directions=jnp.sum(rows.ok, -1).astype(jnp.int32))
 
 
@@ -229,6 +247,12 @@ _perturb_jit = jax.jit(perturb, static_argnames=("opts", "layout"))
 _compare_jit = jit(compare, static_argnames=("opts",))
 
 
+def _perturb_options(opts: AnalysisOptions) -> AnalysisOptions:
+    """The options stage 1 depends on: free moves do not ask the planner, so planners of one
+    track and number of robots share its compilation."""
+    return opts if opts.restricted else opts.replace(planner=None)
+
+
 @functools.cache
 def _jitted(paths_fn):
     return jit(paths_fn)
@@ -239,6 +263,7 @@ def chunk(start: Config, goal: Config, index, key, deltas, explicit, opts: Analy
     """The three stages on a chunk ``(C,)``: per-pair measurements (:func:`compare`), and the
     reserve rows each group needed (above ``layout.reserve``: plan the chunk again with more).
     """
-    rows = _perturb_jit(start, goal, index, key, deltas, explicit, opts=opts, layout=layout)
+    rows = _perturb_jit(start, goal, index, key, deltas, explicit, opts=_perturb_options(opts),
+                        layout=layout)
     paths = _jitted(paths_fn)(rows.starts, rows.goals)
     return _compare_jit(start, goal, paths, rows, deltas, opts=opts), rows.needed

@@ -12,11 +12,10 @@ import numpy as np
 
 from .._space import Config
 from .._types import Array, Float
-from ..planners import default_planner, plan_paths
-from ..tracks import Wedge
+from ..planners import AbstractPlanner, plan_paths
 from ._directions import Directions
 from ._model import robots_of
-from ._options import DELTAS, NUM_SAMPLES, AnalysisOptions
+from ._options import DELTAS, NUM_SAMPLES, AnalysisOptions, given
 from ._result import AnalysisResult
 from ._runner import run_chunks
 from ._seed import key_of
@@ -27,23 +26,31 @@ PathsFn = Callable[[Config, Config], Config]
 """A planner ``(start, goal) → Config (N, K, k)`` over a 1-D batch of pairs."""
 
 
-@functools.cache
-def default_paths_fn(num_samples: int = NUM_SAMPLES, n_circles: int = 3, n_robots: int = 2
+def default_paths_fn(num_samples: int = NUM_SAMPLES, n_circles: int | None = None,
+                     n_robots: int | None = None, *, planner: AbstractPlanner | None = None
                      ) -> PathsFn:
-    """The library's default planner (:func:`~wedgejax.default_planner`) as a ``paths_fn``:
-    :func:`~wedgejax.plan_paths` without checks.
+    """A planner as a ``paths_fn``: :func:`~wedgejax.plan_paths` without checks.
 
     Cached, so repeated analyses reuse one compiled kernel.
 
     Args:
         num_samples: samples K per path.
-        n_circles: the number n of circles.
-        n_robots: the number k of robots.
+        n_circles: the number n of circles (shorthand; default 3, or the planner's).
+        n_robots: the number k of robots (shorthand; default 2, or the planner's).
+        planner: the planner; default :func:`~wedgejax.default_planner` of n and k.
 
     Returns:
         ``paths_fn(start, goal) → Config (N, K, k)``.
+
+    Raises:
+        ValueError: ``n_circles`` or ``n_robots`` that differ from the planner's.
     """
-    planner = default_planner(Wedge(n_circles), n_robots)
+    options = AnalysisOptions(planner=planner, **given(n_circles=n_circles, n_robots=n_robots))
+    return _paths_fn(int(num_samples), options.resolved_planner)
+
+
+@functools.cache
+def _paths_fn(num_samples: int, planner: AbstractPlanner) -> PathsFn:
     return functools.partial(plan_paths, num_samples=num_samples, planner=planner, check=False)
 
 
@@ -77,6 +84,9 @@ def _measure(start: Config, goal: Config, options: AnalysisOptions, key, paths_f
              explicit: Directions | None = None, index_offset: int = 0,
              update=None) -> AnalysisResult:
     s, g, _ = _flat(start, goal)
+    if options.planner is not None and options.planner.robots != robots_of(s):
+        raise ValueError(f"{options.planner!r} plans {options.planner.robots} robots, the "
+                         f"pairs have {robots_of(s)}")
     options = options.replace(n_robots=robots_of(s))
     if explicit is not None and explicit.step.shape[-1] != options.n_robots:
         raise ValueError(f"explicit directions move {explicit.step.shape[-1]} robots, the pairs "
@@ -84,7 +94,7 @@ def _measure(start: Config, goal: Config, options: AnalysisOptions, key, paths_f
     if not (0 <= index_offset and index_offset + s.shape[0] <= 2**32):
         raise ValueError(f"pair indices must fit 32 bits: index_offset {index_offset} with "
                          f"{s.shape[0]} pairs")
-    paths_fn = default_paths_fn(options.num_samples, options.n_circles, options.n_robots) \
+    paths_fn = default_paths_fn(options.num_samples, planner=options.resolved_planner) \
         if paths_fn is None else paths_fn
     key = key_of(key)
 
@@ -97,7 +107,7 @@ def _measure(start: Config, goal: Config, options: AnalysisOptions, key, paths_f
 
 def analyze_pairs(start: Config, goal: Config, options: AnalysisOptions | None = None, *,
                   key: Any = 0, paths_fn: PathsFn | None = None, index_offset: int = 0,
-                  **changes: Any) -> AnalysisResult:
+                  planner: AbstractPlanner | None = None, **changes: Any) -> AnalysisResult:
     """Measure J at each δ and judge every pair; see :func:`jump` and :func:`judge`.
 
     Sample k draws its directions from ``fold_in(key, index_offset + k)``: splitting a batch
@@ -109,18 +119,23 @@ def analyze_pairs(start: Config, goal: Config, options: AnalysisOptions | None =
         options: the analysis options (default :class:`AnalysisOptions`), with at least two
             sizes δ.
         key: PRNG key or int seed.
-        paths_fn: the planner (default :func:`default_paths_fn` for k robots).
+        paths_fn: the paths measured (default the planner's, :func:`default_paths_fn`).
         index_offset: the index of the first pair.
+        planner: the planner analyzed (``options.planner``): its paths unless ``paths_fn``
+            is given, and its model (validity, node points, domains, the declared jump set
+            the predicted set comes from). Default :func:`~wedgejax.default_planner` of
+            ``n_circles`` and the pairs' k.
         **changes: fields of :class:`AnalysisOptions` to change, e.g. ``perturb="start"``.
 
     Returns:
         :class:`AnalysisResult` ``(N,)``.
 
     Raises:
-        TypeError: ``start`` or ``goal`` not a Config.
-        ValueError: bad options, fewer than two sizes δ, or endpoints of different k.
+        TypeError: ``start`` or ``goal`` not a Config; ``planner`` not a planner.
+        ValueError: bad options, fewer than two sizes δ, endpoints of different k, or a
+            planner for another k.
     """
-    options = (options or AnalysisOptions()).replace(**changes)
+    options = (options or AnalysisOptions()).replace(**given(planner=planner), **changes)
     if len(options.deltas) < 2:
         raise ValueError("the verdict compares two sizes: pass at least two deltas")
     return _measure(start, goal, options, key, paths_fn, index_offset=index_offset)
@@ -128,7 +143,8 @@ def analyze_pairs(start: Config, goal: Config, options: AnalysisOptions | None =
 
 def jump(start: Config, goal: Config, delta: float | Sequence[float] = DELTAS,
          directions: int | Directions = 4, key: Any = 0, paths_fn: PathsFn | None = None,
-         n_circles: int = 3, **changes: Any) -> Float[Array, "*batch"]:
+         n_circles: int | None = None, *, planner: AbstractPlanner | None = None,
+         **changes: Any) -> Float[Array, "*batch"]:
     """J(δ) = max over directions d and samples t_k of d_X(s(P)(t_k), s(P + δ·d)(t_k)).
 
     The planner s maps a pair P = (P_i, P_f) to a path sampled at t_k = k/(K − 1); P + δ·d is
@@ -142,8 +158,9 @@ def jump(start: Config, goal: Config, delta: float | Sequence[float] = DELTAS,
         directions: random directions on top of the axis moves of :func:`make_directions`,
             or explicit :class:`Directions` ``(D, 2, k)`` for all pairs.
         key: PRNG key or int seed; sample k uses ``fold_in(key, k)``.
-        paths_fn: the planner (default :func:`default_paths_fn`).
-        n_circles: the number n of circles.
+        paths_fn: the paths measured (default the planner's, :func:`default_paths_fn`).
+        n_circles: the number n of circles (shorthand; default 3, or the planner's).
+        planner: the planner (default :func:`~wedgejax.default_planner` of n and k).
         **changes: other fields of :class:`AnalysisOptions` (``perturb``, ``restricted``,
             ``axis_circles``, ``num_samples``, ``chunk_size``).
 
@@ -152,14 +169,14 @@ def jump(start: Config, goal: Config, delta: float | Sequence[float] = DELTAS,
 
     Raises:
         TypeError: ``start`` or ``goal`` not a Config.
-        ValueError: bad options, endpoints of different k, or explicit directions of
-            another k.
+        ValueError: bad options, endpoints of different k, explicit directions of another k,
+            or a planner for another k or track.
     """
     scalar = np.ndim(delta) == 0
     explicit = directions if isinstance(directions, Directions) else None
-    options = AnalysisOptions(deltas=tuple(np.atleast_1d(delta)), n_circles=n_circles,
+    options = AnalysisOptions(deltas=tuple(np.atleast_1d(delta)), planner=planner,
                               directions=0 if explicit is not None else cast(int, directions),
-                              **changes).replace(adaptive=False)
+                              **given(n_circles=n_circles), **changes).replace(adaptive=False)
     _, _, batch = _flat(start, goal)
     r = _measure(start, goal, options, key, paths_fn, explicit=explicit)
     jumps = jnp.asarray(r.jump).reshape(*batch, len(options.deltas))

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import jax.numpy as jnp
 
-from .._space import Config, below_one, robot_pairs
+from .._space import Config, below_one, lead, robot_pairs
 from ._model import endpoint_kind
 from ._options import CROSS_CENTER, JPOINT
 
@@ -29,34 +29,34 @@ def _wrap(s, dtype):
     return jnp.where(angle >= 1.0, jnp.asarray(below_one(dtype), dtype), angle)
 
 
-def restrict(step, kinds, at_v, derived=None):
-    """Restricted directions: a robot at v of a j-point preimage stays there; renormalize.
+def restrict(step, kinds, at_v, derived, held=None):
+    """Restricted directions: the robots that keep the endpoint's node point stay; renormalize.
 
-    ``step`` ``(C, D, 2, k)``, ``kinds`` ``(C, 2)``, ``at_v`` ``(C, 2, k)``. At a cross-center
-    preimage one robot's step is derived from another's in :func:`move` (for k = 2, B from A;
-    otherwise ``derived`` ``(C, 2, k)`` marks the follower of a tie, :func:`tie`), so it does
-    not count for the sup-norm, which is brought back to 1. For k = 1 the robot of a node
-    point off v (at a pole) stays there too.
+    ``step`` ``(C, D, 2, k)``, ``kinds`` ``(C, 2)``, ``at_v`` ``(C, 2, k)``. A robot at v of a
+    j-point preimage stays there, and so does a robot of ``held`` ``(C, 2, k)`` (at a node
+    point off v without a tie, the robots at d̃ = 1 exactly: for one robot the pole,
+    :func:`~wedgejax.analysis._model.tie`). At a cross-center preimage the step of the
+    follower of the tie, ``derived`` ``(C, 2, k)``, is derived from the leader's in
+    :func:`move` (for two robots, B from A), so it does not count for the sup-norm, which is
+    brought back to 1.
     """
-    k = step.shape[-1]
     fixed = (kinds[..., None] == JPOINT) & at_v                       # (C, 2, k)
-    if k == 1:
-        fixed |= (kinds[..., None] == CROSS_CENTER)
+    if held is not None:
+        fixed |= (kinds[..., None] == CROSS_CENTER) & held
     step = jnp.where(fixed[:, None], 0.0, step)
-    if derived is None:
-        derived = (kinds[..., None] == CROSS_CENTER) & (jnp.arange(k) == 1)
     norm = jnp.max(jnp.abs(jnp.where(derived[:, None], 0.0, step)), axis=(-2, -1),
                    keepdims=True)
     return step / jnp.where(norm > 0, norm, 1.0)
 
 
 def _follow(s, s_new, kind, tie, q: float):
-    """Restricted moves at a tie d̃₁ = d̃₂ of k ≠ 2 robots: the follower keeps its side and
-    the tie, exactly (distances on the lattice of :func:`tie`). Its distance to v changes
-    (m_l + 1)/(m_f + 1) ≤ (k + 1)/2 times as much as the leader's, so such a move has length at
-    most that factor times δ."""
-    leader, follower, c_l, c_f = (jnp.asarray(x)[..., None] for x in tie)
-    robots = jnp.arange(s.shape[-1])
+    """Restricted moves at a tie d̃₁ = d̃₂: the follower keeps its side and the tie, exactly
+    (distances on the lattice of :func:`~wedgejax.analysis._model.tie`). Its distance to v
+    changes (m_l + 1)/(m_f + 1) ≤ (k + 1)/2 times as much as the leader's, so such a move has
+    length at most that factor times δ (for two robots at a cross-center preimage, α' = β'
+    exactly and the factor is 1)."""
+    leader, follower, c_l, c_f = (jnp.asarray(x)[..., None] for x in tie[:4])
+    robots = lead(jnp.arange(s.shape[-1], dtype=jnp.int32), leader.ndim)
     lead_new = jnp.take_along_axis(s_new, leader, -1)
     unit_l, unit_f = c_f.astype(s.dtype) * q, c_l.astype(s.dtype) * q
     j = jnp.round(jnp.abs(lead_new) / unit_l)
@@ -94,10 +94,10 @@ def move(cfg: Config, step, circle, delta, kind, restricted: bool, q: float, tie
     """Move each robot by the signed length ``delta·step`` along Γ (a motion of length ≤ δ).
 
     A robot that leaves v or reaches/crosses it continues on ``circle`` (then θ' = s' mod 1 with
-    s' its new signed position). Restricted: at a cross-center preimage of two robots B stays
-    on its side with |s'_B| = |s'_A|, rounded to a multiple of ``q`` so that α' = β' exactly;
-    for k ≠ 2 robots the follower of ``tie`` (:func:`~wedgejax.analysis._model.tie`, required
-    then) keeps the tie d̃₁ = d̃₂ exactly in the same way.
+    s' its new signed position). Restricted: at a node point off v (``kind`` CROSS_CENTER) the
+    follower of ``tie`` (:func:`~wedgejax.analysis._model.tie`, required then) stays on its
+    side and keeps the tie d̃₁ = d̃₂ exactly, the distances rounded to multiples of ``q``
+    (for two robots at a cross-center preimage: |s'_B| = |s'_A|, so α' = β' exactly).
 
     Returns ``(moved, leaves, blocked)``, ``leaves`` ``(..., k)`` True where a robot left,
     reached or crossed v, ``blocked`` ``(...)`` True where the motion (every robot at constant
@@ -108,11 +108,7 @@ def move(cfg: Config, step, circle, delta, kind, restricted: bool, q: float, tie
     """
     s = _signed(cfg.angle)
     s_new = s + delta[..., None] * step
-    if restricted and s.shape[-1] == 2:
-        a = jnp.round(jnp.abs(s_new[..., 0]) / q) * q
-        cc = jnp.stack([jnp.sign(s_new[..., 0]) * a, jnp.sign(s[..., 1]) * a], -1)
-        s_new = jnp.where((kind == CROSS_CENTER)[..., None], cc, s_new)
-    elif restricted:
+    if restricted:
         s_new = _follow(s, s_new, kind, tie, q)
     moved = s_new != s
     leaves = moved & ((s == 0) | (s * s_new <= 0))

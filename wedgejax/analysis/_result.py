@@ -10,7 +10,7 @@ import jax
 import numpy as np
 
 from .._space import Config
-from .._types import Array, Bool, Float, Host, Int
+from .._types import Array, ArrayLike, Bool, Float, Host, Int
 from ._model import text
 from ._options import CROSS_CENTER, DELTAS
 
@@ -27,12 +27,16 @@ class AnalysisResult:
         jump: float ``(N, len(deltas))`` J(δ) at each δ (NaN: an invalid pair, no direction
             left, NaN paths from the planner, or a size not measured).
         discontinuous: bool ``(N,)`` the verdict (:func:`~wedgejax.analysis.judge`).
-        predicted: bool ``(N,)`` on the predicted set: a perturbed endpoint has exactly one robot
-            within δ_2 of v (the grid's θ = 0 lines exactly), or for k ≠ 2 robots a robot
-            exactly at v.
-        domain: int ``(N,)`` 0 = U', 1 = V', 2 = W' (:func:`~wedgejax.domain`).
-        kind: int ``(N, 2)`` kind of P_i and P_f: GENERIC, JPOINT, CROSS_CENTER (for k ≠ 2
-            robots: a node point with v empty, the preimage of a v-empty vertex of G).
+        predicted: bool ``(N,)`` on the predicted set: a valid pair with a perturbed endpoint
+            within δ_2 of the planner's declared jump set (``planner.jump_distance`` ≤ δ_2;
+            for the default planners on n ≥ 2 circles, a robot within δ_2 of v: the grid's
+            θ = 0 lines exactly).
+        domain: int ``(N,)`` the planner's domain (``planner.domain``; n ≥ 2: 0 = U',
+            1 = V', 2 = W').
+        kind: int ``(N, 2)`` kind of P_i and P_f: GENERIC, JPOINT (exactly one robot at v),
+            CROSS_CENTER (another node point of the planner: for the paper's planner a
+            cross-center preimage, for the graph planner the preimage of a v-empty vertex
+            of G).
         valid: bool ``(N,)`` a valid pair (not a skipped collision point).
         directions: int ``(N, len(deltas))`` directions counted (valid perturbed pairs).
         perturbed: bool ``(N, 2)`` which endpoints were perturbed.
@@ -85,7 +89,8 @@ def _fraction(num: int, den: int) -> float | None:
     return float(num / den) if den else None
 
 
-def _max(x: np.ndarray) -> float | None:
+def _max(x: ArrayLike) -> float | None:
+    x = np.asarray(x)
     x = x[np.isfinite(x)]
     return float(x.max()) if x.size else None
 

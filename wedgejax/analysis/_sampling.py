@@ -15,17 +15,18 @@ how many samples are drawn with it, on the chunking, or on the device count.
 from __future__ import annotations
 
 import functools
+from collections.abc import Callable
 from typing import NamedTuple
 
 import jax
 import jax.numpy as jnp
 import numpy as np
 
-from .._space import Config, collides
+from .._space import Config, collides, status
 from .._types import Array, Bool, Int
-from ..krobots import status_k
 from ..krobots._config import LETTERS
-from ._model import robots_of
+from ..planners import AbstractPlanner
+from ._model import circles_of, paper_planner, resolve, robots_of
 from ._seed import key_of
 
 __all__ = ["slice_grid", "random_pairs", "targeted_pairs", "TARGETS", "GENERIC_GOAL",
@@ -73,25 +74,32 @@ class SliceAxes(NamedTuple):
         return f"angles of robots {x} and {y}{held}"
 
 
-def slice_configs(n_robots: int, n_circles: int = 3) -> tuple[str, str, str]:
+def slice_configs(n_robots: int, n_circles: int = 3, *, planner: AbstractPlanner | None = None
+                  ) -> tuple[str, str, str]:
     """The slices' configurations of ``wedgejax analyze`` for k robots, as text.
 
-    Returns ``(generic goal, node-point goal, P_i)``: for k = 2 :data:`GENERIC_GOAL`,
-    :data:`NODE_GOAL` and ``""``. For k ≠ 2 robot i of the goal is on circle i + 2 (mod n,
-    from 1) at θ = frac(0.35 + 0.45·i) (for k = 3, n = 3 ``A=2:0.35,B=3:0.8,C=1:0.25``, no
-    node point: its least normalized distances 0.4 and 0.5 differ); the node-point goal is
-    the same with robot A at v (a j-point preimage, so the slice shows V' and W'); the robots
-    i ≥ 2 of P_i stay on circle i − 1 (mod n, from 1) at θ = 0.5 − 0.1·⌊(i − 2)/n⌋ (k = 3:
-    ``C=1:0.5``, C at the pole of circle 1).
+    Returns ``(generic goal, node-point goal, P_i)``. For the paper's planner (two robots, the
+    default: :func:`~wedgejax.analysis._model.paper_planner`) :data:`GENERIC_GOAL`,
+    :data:`NODE_GOAL` (a cross-center preimage) and ``""``. For the others robot i of the goal
+    is on circle i + 2 (mod n, from 1) at θ = frac(0.35 + 0.45·i) (for k = 3, n = 3
+    ``A=2:0.35,B=3:0.8,C=1:0.25``, no node point: its least normalized distances 0.4 and 0.5
+    differ); the node-point goal is the same with robot A at v (a j-point preimage, so the
+    slice shows V' and W'); the robots i ≥ 2 of P_i stay on circle i − 1 (mod n, from 1) at
+    θ = 0.5 − 0.1·⌊(i − 2)/n⌋ (k = 3: ``C=1:0.5``, C at the pole of circle 1).
+
+    Args:
+        n_robots: k.
+        n_circles: n.
+        planner: the planner (default :func:`~wedgejax.default_planner` of n and k).
 
     Raises:
-        ValueError: k = 1 (a slice moves two robots) or k > 26.
+        ValueError: k = 1 (a slice moves two robots) or k > 26; a planner for another k or n.
     """
     k, n = int(n_robots), int(n_circles)
-    if k == 2:
-        return GENERIC_GOAL, NODE_GOAL, ""
     if not 2 <= k <= len(LETTERS):
         raise ValueError(f"a slice varies two robots' angles: it needs 2 … 26 robots, got {k}")
+    if paper_planner(resolve(planner, n, k)):
+        return GENERIC_GOAL, NODE_GOAL, ""
     angle = [round((0.35 + 0.45 * i) % 1.0, 6) for i in range(k)]
     goal = ",".join(f"{LETTERS[i]}={(i + 1) % n + 1}:{angle[i]:g}" for i in range(k))
     node = ",".join(f"{LETTERS[i]}={(i + 1) % n + 1}:{0.0 if i == 0 else angle[i]:g}"
@@ -101,8 +109,9 @@ def slice_configs(n_robots: int, n_circles: int = 3) -> tuple[str, str, str]:
     return goal, node, fixed
 
 
-def slice_grid(goal: Config, resolution: int = 256, n_circles: int = 3, *,
-               start: Config | None = None, robots: tuple[int, int] = (0, 1)
+def slice_grid(goal: Config, resolution: int = 256, n_circles: int | None = None, *,
+               start: Config | None = None, robots: tuple[int, int] = (0, 1),
+               planner: AbstractPlanner | None = None
                ) -> tuple[Config, Config, Bool[np.ndarray, " N"]]:
     """The flat picture of X as starts P_i, with the fixed ``goal`` P_f.
 
@@ -116,19 +125,21 @@ def slice_grid(goal: Config, resolution: int = 256, n_circles: int = 3, *,
     Args:
         goal: P_f, a Config ``(k,)``.
         resolution: R ≥ 1.
-        n_circles: n.
-        start: for k ≠ 2 robots, a Config ``(k,)`` holding the fixed robots of P_i (its
-            entries for ``robots`` are ignored); unused for two robots.
+        n_circles: n (shorthand; default 3, or the planner's).
+        start: a Config ``(k,)`` holding the robots of P_i that do not vary (its entries for
+            ``robots`` are ignored); needed when k > 2.
         robots: the two robots that vary (distinct, 0 … k − 1).
+        planner: the planner whose track and robots the grid is for (default: n and the
+            goal's k).
 
     Raises:
-        ValueError: R < 1; k = 1; bad ``robots``; ``start`` missing or of another k.
+        ValueError: R < 1; k = 1; bad ``robots``; ``start`` missing or of another k; a
+            planner for another k or n.
     """
-    r, n, k = int(resolution), int(n_circles), robots_of(goal)
+    r, k = int(resolution), robots_of(goal)
+    n = circles_of(planner, n_circles, k)
     if r < 1:
         raise ValueError(f"resolution must be >= 1, got {resolution}")
-    if k == 2 and tuple(robots) == (0, 1):
-        return _slice_two(goal, r, n)
     x, y = (int(i) for i in robots)
     if k < 2 or x == y or not (0 <= x < k and 0 <= y < k):
         raise ValueError(f"a slice varies two distinct robots of 0 … k − 1; got robots "
@@ -151,23 +162,7 @@ def slice_grid(goal: Config, resolution: int = 256, n_circles: int = 3, *,
     goal = Config.of(np.asarray(goal.circle), jnp.asarray(goal.angle, dtype))
     goal = Config(jnp.broadcast_to(goal.circle, circle.shape),
                   jnp.broadcast_to(goal.angle, circle.shape))
-    return start_cfg, goal, np.asarray(status_k(start_cfg, n) == 0)
-
-
-def _slice_two(goal: Config, r: int, n: int) -> tuple[Config, Config, np.ndarray]:
-    """:func:`slice_grid` of two robots, A on the x axis and B on the y axis."""
-    theta = np.arange(r) / r
-    row_circle, row_angle = np.repeat(np.arange(n), r), np.tile(theta, n)     # robot B (y)
-    col_circle, col_angle = row_circle, row_angle                             # robot A (x)
-    ca, cb = np.meshgrid(col_circle, row_circle)
-    ta, tb = np.meshgrid(col_angle, row_angle)
-    dtype = jnp.result_type(float)
-    start = Config.of(np.stack([ca.ravel(), cb.ravel()], -1),
-                      np.stack([ta.ravel(), tb.ravel()], -1).astype(dtype))
-    goal = Config.of(goal.circle, jnp.asarray(goal.angle, dtype))
-    goal = Config(jnp.broadcast_to(goal.circle, start.circle.shape),
-                  jnp.broadcast_to(goal.angle, start.angle.shape))
-    return start, goal, ~np.asarray(collides(start))
+    return start_cfg, goal, np.asarray(status(start_cfg, n) == 0)
 
 
 # -- random endpoints from uniform numbers ------------------------------------------------------
@@ -201,7 +196,7 @@ def _vertex(u, n) -> Config:
     """Exactly one robot at v (which one uniform), the other uniform off v (5 numbers)."""
     g = _generic(u[:4], n)
     other = jnp.where(g.angle == 0, 0.5, g.angle)
-    at_v = jnp.arange(2) == (u[4] < 0.5).astype(jnp.int32)
+    at_v = jnp.arange(2, dtype=jnp.int32) == (u[4] < 0.5).astype(jnp.int32)
     return Config(g.circle, jnp.where(at_v, 0.0, other))
 
 
@@ -255,13 +250,13 @@ def _pair(u, kind: str, n: int) -> tuple[Config, Config]:
     return pick(s, g), pick(g, s)
 
 
-# -- k ≠ 2 robots: each endpoint from a block of 3k + 7 uniform numbers ------------------------
+# -- k robots: each endpoint from a block of 3k + 7 uniform numbers ---------------------------
 
 def _valid_k(cfg: Config, n: int) -> Config:
     """``cfg`` where valid, else robot i on circle i mod n at θ = (i + 1)/(k + 2) (valid: the
     angles differ and none is 0). A collision has probability ~k²·2⁻²³ per uniform draw."""
     k = cfg.angle.shape[-1]
-    ok = (status_k(cfg, n) == 0)[..., None]
+    ok = (status(cfg, n) == 0)[..., None]
     stand_in = jnp.arange(1, k + 1, dtype=cfg.angle.dtype) / (k + 2)
     return Config(jnp.where(ok, cfg.circle, jnp.arange(k, dtype=jnp.int32) % n),
                   jnp.where(ok, cfg.angle, stand_in))
@@ -281,7 +276,7 @@ def _off_v_k(u, n, k, low) -> Config:
 def _vertex_k(u, n, k) -> Config:
     """Exactly one robot at v (uniform), the others uniform off v (2k + 1 numbers)."""
     g = _generic_k(u, n, k)
-    at_v = jnp.arange(k) == _circle(u[2 * k], k)
+    at_v = jnp.arange(k, dtype=jnp.int32) == _circle(u[2 * k], k)
     return Config(g.circle, jnp.where(at_v, 0.0, jnp.where(g.angle == 0, 0.5, g.angle)))
 
 
@@ -305,8 +300,8 @@ def _tie_k(u, n, k) -> Config:
     occ = _occupancy(g, n)
     dist = jnp.minimum(g.angle, 1.0 - g.angle)
     d = occ.astype(u.dtype) * dist
-    lead = jnp.argmin(d)
-    follow = jnp.argmin(jnp.where(jnp.arange(k) == lead, jnp.inf, d))
+    lead = jnp.argmin(d).astype(jnp.int32)
+    follow = jnp.argmin(jnp.where(jnp.arange(k, dtype=jnp.int32) == lead, jnp.inf, d))
     gcd = jnp.gcd(occ[lead], occ[follow])
     c_l, c_f = (occ[lead] // gcd).astype(u.dtype), (occ[follow] // gcd).astype(u.dtype)
     q = _quantum(u.dtype)
@@ -345,7 +340,7 @@ def _node_k(u, n, k) -> Config:
 
 
 def _pair_k(u, kind: str, n: int, k: int) -> tuple[Config, Config]:
-    """A pair of ``kind`` for k ≠ 2 robots: u[0] picks the special endpoint, then one block of
+    """A pair of ``kind`` for k robots: u[0] picks the special endpoint, then one block of
     3k + 7 numbers per endpoint."""
     width = 3 * k + 7
     a, b = u[1:1 + width], u[1 + width:1 + 2 * width]
@@ -363,51 +358,71 @@ def _pair_k(u, kind: str, n: int, k: int) -> tuple[Config, Config]:
     return pick(sp, ge), pick(ge, sp)
 
 
-@functools.partial(jax.jit, static_argnames=("kind", "n_circles", "n_robots"))
-def _pairs(key, index: Int[Array, " N"], kind: str, n_circles: int, n_robots: int = 2
+class _Stream(NamedTuple):
+    """How a sample is drawn from its uniform numbers: how many, and the pair they make."""
+
+    size: int
+    pair: Callable[[Array, str, int], tuple[Config, Config]]
+
+
+def _stream(k: int, paper: bool) -> _Stream:
+    """The draws of k robots: for the paper's planner the 16 uniform numbers of :func:`_pair`
+    (its cross-center preimages α = β; every seed draws the pairs it always drew), for the
+    others blocks of 3k + 7 numbers (:func:`_pair_k`: ties of the normalized distances)."""
+    if paper:
+        return _Stream(_UNIFORMS, _pair)
+    return _Stream(2 * (3 * k + 7) + 1, functools.partial(_pair_k, k=k))
+
+
+@functools.partial(jax.jit, static_argnames=("kind", "n_circles", "n_robots", "paper"))
+def _pairs(key, index: Int[Array, " N"], kind: str, n_circles: int, n_robots: int, paper: bool
            ) -> tuple[Config, Config]:
     dtype = jnp.result_type(float)
-    size = _UNIFORMS if n_robots == 2 else 2 * (3 * n_robots + 7) + 1
+    stream = _stream(n_robots, paper)
 
     def one(i):
-        u = jax.random.uniform(jax.random.fold_in(key, i), (size,), dtype)
-        if n_robots == 2:
-            return _pair(u, kind, n_circles)
-        return _pair_k(u, kind, n_circles, n_robots)
+        u = jax.random.uniform(jax.random.fold_in(key, i), (stream.size,), dtype)
+        return stream.pair(u, kind, n_circles)
 
     return jax.vmap(one)(index)
 
 
-def _draw(kind: str, num: int, key, n_circles: int, index_offset: int, n_robots: int
-          ) -> tuple[Config, Config]:
-    if n_circles < 2:
-        raise ValueError(f"the analyzer's samplers need n_circles >= 2, got {n_circles}")
-    if isinstance(n_robots, bool) or not isinstance(n_robots, int | np.integer) \
-            or n_robots < 1:
+def _draw(kind: str, num: int, key, n_circles: int | None, index_offset: int,
+          n_robots: int | None, planner: AbstractPlanner | None) -> tuple[Config, Config]:
+    if isinstance(n_robots, bool) or not isinstance(n_robots, int | np.integer | None) \
+            or (n_robots is not None and n_robots < 1):
         raise ValueError(f"n_robots must be an integer >= 1, got {n_robots!r}")
+    if n_circles is not None and n_circles < 2:
+        raise ValueError(f"the analyzer's samplers need n_circles >= 2, got {n_circles}")
+    p = resolve(planner, n_circles, n_robots)
+    if p.track.n_circles < 2:
+        raise ValueError(f"the analyzer's samplers need n_circles >= 2, got {p!r}")
     if num < 0:
         raise ValueError(f"the number of pairs must be >= 0, got {num}")
     key = key_of(key)
     index = jnp.arange(index_offset, index_offset + num, dtype=jnp.uint32)
-    if n_robots == 2:
-        return _pairs(key, index, kind=kind, n_circles=int(n_circles))
-    return _pairs(key, index, kind=kind, n_circles=int(n_circles), n_robots=int(n_robots))
+    return _pairs(key, index, kind=kind, n_circles=p.track.n_circles, n_robots=p.robots,
+                  paper=paper_planner(p))
 
 
-def random_pairs(num: int, key, n_circles: int = 3, index_offset: int = 0, n_robots: int = 2
+def random_pairs(num: int, key, n_circles: int | None = None, index_offset: int = 0,
+                 n_robots: int | None = None, *, planner: AbstractPlanner | None = None
                  ) -> tuple[Config, Config]:
     """``num`` pairs uniform over X × X: uniform circles and angles θ ∈ [0, 1) for all robots.
 
     Sample k is drawn from ``fold_in(key, index_offset + k)`` (``key`` a PRNG key or an int
     seed). A coincident draw (A = B) moves B half a turn, so every pair is valid; for k ≠ 2
     robots a colliding draw is replaced by a fixed valid configuration (probability ~k²·2⁻²³).
-    ``n_robots`` is k; the pairs are Configs ``(num, k)``.
+    ``n_circles`` (default 3) and ``n_robots`` (k, default 2) are shorthands for the track and
+    robots of ``planner`` (which gives both); the pairs are Configs ``(num, k)``, and depend
+    on n and k only.
     """
-    return _draw("random", num, key, n_circles, index_offset, n_robots)
+    return _draw("random", num, key, n_circles, index_offset, n_robots, planner)
 
 
-def targeted_pairs(kind: str, num: int, key, n_circles: int = 3, index_offset: int = 0,
-                   n_robots: int = 2) -> tuple[Config, Config]:
+def targeted_pairs(kind: str, num: int, key, n_circles: int | None = None,
+                   index_offset: int = 0, n_robots: int | None = None, *,
+                   planner: AbstractPlanner | None = None) -> tuple[Config, Config]:
     """``num`` pairs of one :data:`TARGETS` kind, drawn like :func:`random_pairs`.
 
     - ``"vertex"``: one endpoint (P_i or P_f, uniform) has exactly one robot at v (the preimage
@@ -421,7 +436,12 @@ def targeted_pairs(kind: str, num: int, key, n_circles: int = 3, index_offset: i
       (each a j-point or a cross-center preimage with probability ½), i.e. pairs in U', V', W'
       (for k ≠ 2 a uniform endpoint is a node point with positive probability, e.g. three
       robots on one circle all ≥ ¼ from v: the run's domains are measured, not assumed).
+
+    The node points drawn are those of the default planners (a robot at v; for two robots
+    α = β on different circles, for k robots a tie of the normalized distances or the pole):
+    ``n_circles``, ``n_robots`` and ``planner`` are as for :func:`random_pairs`, and the
+    pairs depend on n and k only.
     """
     if kind not in TARGETS:
         raise ValueError(f"kind must be one of {TARGETS}, got {kind!r}")
-    return _draw(kind, num, key, n_circles, index_offset, n_robots)
+    return _draw(kind, num, key, n_circles, index_offset, n_robots, planner)

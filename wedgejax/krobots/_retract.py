@@ -145,12 +145,12 @@ def homotopy_k(cfg: Config, t: Float[Array, "*batch"] | float, n_circles: int) -
     """
     edge, s = locate(cfg, n_circles)
     lifted = edge_point(edge, s, n_circles, cfg.angle.shape[-1], cfg.angle.dtype)
-    t = jnp.asarray(t, cfg.angle.dtype)[..., None]
-    t = lead(t, max(t.ndim, cfg.angle.ndim))
-    moved = jnp.where(t == 1, lifted, (1.0 - t) * cfg.angle + t * lifted)
+    t, here, lifted, at_v = jnp.broadcast_arrays(jnp.asarray(t, cfg.angle.dtype)[..., None],
+                                                 cfg.angle, lifted,
+                                                 (s == 0)[..., None] & (cfg.angle == 0))
+    moved = jnp.where(t == 1, lifted, (1.0 - t) * here + t * lifted)
     # A robot that r leaves in place stays exactly there: (1 − t)θ + tθ can round below the
     # smallest normal float, which XLA flushes to the vertex.
-    moved = jnp.where((t == 0) | (lifted == cfg.angle), cfg.angle, moved)
-    at_v = (s == 0)[..., None] & (cfg.angle == 0)
+    moved = jnp.where((t == 0) | (lifted == here), here, moved)
     angle = wrap(moved, at_v)
     return Config(jnp.broadcast_to(cfg.circle, angle.shape), angle)

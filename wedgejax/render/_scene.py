@@ -70,11 +70,11 @@ class SampleCase:
 def sample_case(pair: tuple[str, str] = SAMPLE_PAIR) -> SampleCase:
     """Plan the sample pair (cached)."""
     from .._space import Config
-    from ..planners import plan
+    from ..planners import NetworkPlanner, plan
 
     start, goal = Config.parse(pair[0]), Config.parse(pair[1])
     p = plan(start, goal)
-    if p.robots != 2:
+    if not isinstance(p.planner, NetworkPlanner):
         raise ValueError(f"the sample case plans two robots, got {pair}")
     return SampleCase(start, goal, p, np.asarray(p.circle), np.asarray(p.start, float),
                       np.asarray(p.end, float), np.asarray(p.step),

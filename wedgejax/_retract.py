@@ -76,7 +76,7 @@ def _side(dist, first, dtype):
 def homotopy_unchecked(cfg: Config, t) -> Config:
     """:func:`homotopy` without validation or masking (the formula itself, for any input)."""
     dtype = cfg.angle.dtype
-    alpha, beta, lam, a_first, b_first = _arms(cfg)
+    t, alpha, beta, lam, a_first, b_first = jnp.broadcast_arrays(t, *_arms(cfg))
     scale = (1.0 - t) + t * lam
     ta = _side(alpha * scale, a_first, dtype)
     tb = _side(beta * scale, b_first, dtype)

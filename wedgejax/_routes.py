@@ -276,8 +276,9 @@ def route_moves(node_i, node_f, n_circles: int, policy: RoutePolicy | str = "zig
     here = xp.broadcast_to(node_i, shape).astype(np.int32)
     goal = xp.broadcast_to(node_f, shape).astype(np.int32)
     moves = policy.moves(xp, here, goal, net)
-    ok = (node_i >= 0) & (node_i < net.num_nodes) & (node_f >= 0) & (node_f < net.num_nodes)
-    return xp.where(xp.broadcast_to(ok, shape)[..., None], moves, -1).astype(np.int32)
+    ok = (xp.broadcast_to((node_i >= 0) & (node_i < net.num_nodes), shape)
+          & xp.broadcast_to((node_f >= 0) & (node_f < net.num_nodes), shape))
+    return xp.where(ok[..., None], moves, -1).astype(np.int32)
 
 
 def _table_rows(sources, n: int, policy: RoutePolicy):

@@ -8,7 +8,7 @@ import jax.numpy as jnp
 
 from .._plan import Plan
 from .._space import Config
-from .._types import Array, Bool, Float, Int
+from .._types import Array, Bool, Float
 from ..tracks import Wedge
 from ._base import AbstractPlanner, level_set_distance
 
@@ -59,9 +59,6 @@ class GraphPlanner(AbstractPlanner):
         from ..krobots._planner import vertex_point
 
         return vertex_point(cfg, self.track.n_circles)
-
-    def domain(self, start: Config, goal: Config) -> Int[Array, "*batch"]:
-        return self.plan(start, goal).domain
 
     def jump_distance(self, start: Config, goal: Config) -> Float[Array, "*batch 2"]:
         """J: a robot at v in P_i or P_f (n ≥ 2: u_i jumps between the v-vertex and the

@@ -10,7 +10,11 @@ compiles:
 - the analyzer at the main job's settings (``analyze_pairs(..., adaptive=True)``, both
   endpoints perturbed, the default measure, chunks of 512 pairs): pairs per second;
 - ``plan_paths(num_samples=65)`` (the analyzer's K) on the same pairs: pairs per second;
-- their ratio; and, for k = 3, ``plan_paths`` at 10⁶ pairs × 129 samples.
+- their ratio; and, for k = 3, ``plan_paths`` at 10⁶ pairs × 129 samples;
+- where the analyzer's time goes: the four stages of its kernel on one chunk of random pairs
+  at δ₂ (``wedgejax.analysis._kernel``: the moved pairs, their plans, cutting each plan and
+  its base plan into common intervals, the distances and the verdict), timed one by one
+  (best and median of 20 calls), with the number of rows a chunk plans.
 
 It prints a table and writes ``analyzer_throughput.json`` into OUT_DIR, which must be a new or
 empty folder (it never writes over existing files). Each figure is the median and the minimum
@@ -47,6 +51,61 @@ def _rates(num: int, times: list[float]) -> dict[str, float]:
     return {"median": num / statistics.median(times), "min_time_rate": num / min(times)}
 
 
+def stage_times(k: int, repeats: int = 20) -> dict:
+    """The exact measure's kernel stage by stage on one chunk of random pairs at δ₂ (ms)."""
+    from wedgejax.analysis import AnalysisOptions
+    from wedgejax.analysis import _kernel as kernel
+    from wedgejax.analysis._exact import Columns
+    from wedgejax.analysis._runner import RESERVE_PAIRS
+    from wedgejax.analysis._seed import key_of
+
+    planner = wj.default_planner(wj.Wedge(3), k)
+    opts = AnalysisOptions(planner=planner, adaptive=True).replace(n_robots=k)
+    fn, used = resolve_measure(opts, None)
+    opts = opts.for_kernel()
+    size = opts.chunk_size
+    start, goal = random_pairs(size, 0, n_robots=k)
+    start, goal = (wj.Config(jax.numpy.asarray(c.circle), jax.numpy.asarray(c.angle))
+                   for c in (start, goal))
+    deltas = jax.numpy.asarray(opts.deltas)
+    smallest = (len(opts.deltas) - 1,)
+    layout = kernel.Layout(1, max(1, size // RESERVE_PAIRS), (0,))   # the runner's first one
+    planned = jax.numpy.asarray(smallest, jax.numpy.int32)
+    index = jax.numpy.arange(size, dtype=jax.numpy.uint32)
+
+    def perturb():
+        return kernel._perturb_jit(start, goal, index, key_of(1), deltas, None,
+                                   opts=kernel._perturb_options(opts), layout=layout,
+                                   planned=planned)
+
+    rows = perturb()
+    plan_fn = kernel._jitted(fn)
+
+    def plan():
+        return plan_fn(rows.starts, rows.goals)
+
+    tables = plan()
+    out = {"k": k, "measure": used, "pairs": size, "rows": int(rows.starts.shape[0])}
+    stages = [("perturb", perturb), ("plan", plan)]
+    if isinstance(tables, Columns):
+        def align():
+            return kernel._align_jit(tables, rows.base)
+
+        aligned = align()
+        stages.append(("align", align))
+    else:
+        aligned = tables
+
+    def compare():
+        return kernel._compare_jit(start, goal, aligned, rows, deltas, opts=opts)
+
+    stages.append(("compare", compare))
+    for name, fn_ in stages:
+        times = _timed(fn_, repeats)
+        out[name + "_ms"] = {"median": 1e3 * statistics.median(times), "min": 1e3 * min(times)}
+    return out
+
+
 def measure(k: int, pairs: int, repeats: int, how: str = "auto") -> dict:
     planner = wj.default_planner(wj.Wedge(3), k)
     start, goal = random_pairs(pairs, 0, n_robots=k)
@@ -72,6 +131,7 @@ def measure(k: int, pairs: int, repeats: int, how: str = "auto") -> dict:
             return wj.plan_paths(big_s, big_g, 129, planner=planner, check=False).angle
 
         out["plan_paths_1e6x129_pairs_per_s"] = _rates(10**6, _timed(big, repeats))
+    out["stages"] = stage_times(k)
     return out
 
 
@@ -101,6 +161,12 @@ def main() -> None:
             line += (f"; plan_paths 10⁶ × 129: "
                      f"{r['plan_paths_1e6x129_pairs_per_s']['median']:,.0f} pairs/s")
         print(line)
+        st = r["stages"]
+        parts = ", ".join(f"{name} {st[name + '_ms']['min']:.2f}/{st[name + '_ms']['median']:.2f}"
+                          for name in ("perturb", "plan", "align", "compare")
+                          if name + "_ms" in st)
+        print(f"  one chunk of {st['pairs']} pairs at δ₂ ({st['rows']} rows), ms best/median: "
+              f"{parts}")
     path = os.path.join(args.out, "analyzer_throughput.json")
     with open(path, "x", encoding="utf-8") as fh:
         json.dump(results, fh, indent=1)

@@ -98,7 +98,7 @@ PLANNERS: tuple[Case, ...] = (
     network(3, "shortest"),
     network(4, "shortest"),
     graph(1, 1),
-    graph(2, 1, fast=True),
+    graph(2, 1),
     graph(3, 1),
     graph(1, 2),
     graph(2, 2),

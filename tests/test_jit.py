@@ -164,6 +164,34 @@ def test_eager_calls_are_bitwise_the_op_by_op_body(k: int) -> None:
         _bitwise_equal(fun(*args), reference)
 
 
+def _track_calls(dtype):
+    """(decorated function, arguments) of the track functions compiled on eager calls: points
+    of the lollipop T(1, 1), at its vertices, inside edges and at their ends."""
+    from wedgejax import tracks
+
+    track = tracks.junction(1, 1)
+    rng = np.random.default_rng(3)
+    lengths = np.asarray(track.lengths, dtype)
+    e = rng.integers(0, len(lengths), (2, 64)).astype(np.int32)
+    x = (rng.random((2, 64)) * lengths[e]).astype(dtype)
+    x[:, ::4], x[:, 1::4] = 0, lengths[e[:, 1::4]]
+    step = ((rng.random(64) - 0.5) * 0.8 * lengths.min()).astype(dtype)
+    a, b = (jnp.asarray(v) for v in (e, x))
+    return [(tracks.point_vertex, (track, a[0], b[0])),
+            (tracks.track_distance, (track, a[0], b[0], a[1], b[1])),
+            (tracks.config_track_distance, (track, a.T, b.T, a[::-1].T, b[::-1].T)),
+            (tracks.move_along, (track, a[0], b[0], jnp.asarray(step),
+                                 jnp.asarray(rng.integers(0, 5, 64), jnp.int32)))]
+
+
+@pytest.mark.slow
+def test_eager_track_calls_are_bitwise_the_op_by_op_body() -> None:
+    for fun, args in _track_calls(jnp.result_type(float)):
+        with _jit.op_by_op():
+            reference = fun(*args)
+        _bitwise_equal(fun(*args), reference)
+
+
 @pytest.mark.slow
 def test_eager_calls_in_float64_are_bitwise_the_op_by_op_body(x64) -> None:
     cfg = _edge_configs(2, 3, np.float64)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import ast
+import functools
 import importlib
 import importlib.metadata
 import pathlib
@@ -17,8 +18,9 @@ PACKAGE = pathlib.Path(wedgejax.__file__).resolve().parent
 MAX_FUNCTION_LINES = 60
 
 
+@functools.cache
 def _modules() -> dict[str, ast.Module]:
-    """Every module of the package by dotted name, parsed."""
+    """Every module of the package by dotted name, parsed (once: the tests only read it)."""
     out = {}
     for path in sorted(PACKAGE.rglob("*.py")):
         parts = path.relative_to(PACKAGE.parent).with_suffix("").parts
@@ -175,8 +177,8 @@ def test_typed_marker_ships_with_the_package():
 # -- the layers ----------------------------------------------------------------------------------
 
 LAYERS = (
-    ("wedgejax.tracks",),
-    ("wedgejax._types", "wedgejax._status", "wedgejax._jit", "wedgejax._space",
+    ("wedgejax.tracks", "wedgejax._jit"),
+    ("wedgejax._types", "wedgejax._status", "wedgejax._space",
      "wedgejax._steps", "wedgejax._lazy", "wedgejax._allocator"),
     ("wedgejax._retract", "wedgejax._network", "wedgejax._routes", "wedgejax._homology",
      "wedgejax._plan", "wedgejax.krobots._config", "wedgejax.krobots._graph",

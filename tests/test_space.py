@@ -107,6 +107,27 @@ def test_validate_checks_container_dtype_and_shape():
     assert wj.validate(valid) is valid
 
 
+def test_eager_checks_compile_once_per_power_of_two_and_name_the_right_entry():
+    """validate pads the batch to a power of two: batches of 5 to 8 pairs share one compiled
+    check, and the entry a message names is still the one of the caller's batch."""
+    from wedgejax._space import _status_jit
+
+    good = ([0, 1], [0.1, 0.2])
+    wj.validate(wj.Config.of([good[0]] * 8, [good[1]] * 8))      # compiles the size 8
+    before = _status_jit._cache_size()
+    for n in (5, 6, 7):
+        wj.validate(wj.Config.of([good[0]] * n, [good[1]] * n))
+        bad = wj.Config.of([good[0]] * (n - 1) + [[1, 1]], [good[1]] * (n - 1) + [[0.4, 0.4]])
+        with pytest.raises(ValueError, match=rf"cfg\[{n - 1}\]: collision"):
+            wj.validate(bad)
+    shaped = wj.Config.of(np.zeros((2, 3, 2), np.int32) + [0, 1],
+                          np.zeros((2, 3, 2), np.float32) + [0.1, 0.2])
+    wj.validate(shaped)                                             # 6 configurations
+    assert _status_jit._cache_size() == before
+    with pytest.raises(ValueError, match=r"cfg\[1, 2\]: angle outside"):
+        wj.validate(wj.Config(shaped.circle, shaped.angle.at[1, 2, 0].set(1.5)))
+
+
 def test_status_is_traceable():
     cfg = wj.Config.of([[0, 1], [1, 1]], [[0.1, 0.2], [0.3, 0.3]])
     np.testing.assert_array_equal(jax.jit(wj.status)(cfg), [0, wj.Status.COLLISION])

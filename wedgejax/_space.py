@@ -9,6 +9,7 @@ X = Γ × Γ − Δ. The last axis of every array of a :class:`Config` is the ro
 from __future__ import annotations
 
 import dataclasses
+import math
 import re
 import string
 import typing
@@ -580,6 +581,25 @@ def status(cfg: Config, n_circles: int | None = 3) -> Int[Array, "*batch"]:
 _status_jit = jax.jit(status, static_argnames="n_circles")
 
 
+def _eager_status(cfg: Config, n_circles: int | None) -> np.ndarray:
+    """:func:`status` of every configuration of a checked ``cfg``, on the host.
+
+    The batch is flattened and padded to a power of two with copies of its last entry (the
+    codes are per configuration), so one compilation serves every batch size up to it."""
+    shape, k = np.shape(cfg.angle)[:-1], np.shape(cfg.angle)[-1]
+    n = math.prod(shape)
+    if n == 0:
+        return np.zeros(shape, np.int32)
+    size = 1 << (n - 1).bit_length()
+
+    def padded(x) -> np.ndarray:
+        x = np.asarray(x).reshape(n, k)
+        return np.concatenate([x, np.repeat(x[-1:], size - n, 0)]) if size > n else x
+
+    codes = _status_jit(Config(padded(cfg.circle), padded(cfg.angle)), n_circles=n_circles)
+    return np.asarray(codes)[:n].reshape(shape)
+
+
 def validate(cfg: Config, n_circles: int | None = 3, name: str = "cfg",
              robots: int | None = None) -> Config:
     """Check ``cfg`` eagerly and return it converted (:func:`as_config`).
@@ -603,7 +623,7 @@ def validate(cfg: Config, n_circles: int | None = 3, name: str = "cfg",
     """
     raw_circle = _as_array(getattr(cfg, "circle", None))
     cfg = as_config(cfg, name, robots=robots)
-    codes = np.asarray(_status_jit(cfg, n_circles=None if n_circles is None else int(n_circles)))
+    codes = _eager_status(cfg, None if n_circles is None else int(n_circles))
     bad = np.argwhere(codes != Status.OK)
     if len(bad):
         index = tuple(int(i) for i in bad[0]) if codes.ndim else ()

@@ -51,6 +51,12 @@ def _mesh(devices: tuple) -> Mesh:
     return Mesh(np.asarray(devices, dtype=object), ("batch",))
 
 
+RESERVE_PAIRS = 16
+"""Pairs per row of the first twin reserve. A twin move lands elsewhere than its twin only
+where a robot is within δ of v (a few rows in a chunk of random pairs); the stages of pairs
+at v overflow it on their first chunk and keep the room for every twin from then on."""
+
+
 def num_chunks(num: int, chunk_size: int) -> int:
     """The number of chunks of ``num`` pairs (one, padded, when there are none)."""
     return max(1, math.ceil(num / chunk_size))
@@ -59,10 +65,10 @@ def num_chunks(num: int, chunk_size: int) -> int:
 class _Kernel:
     """The kernel on this process's devices, with the twin reserve it adapts chunk to chunk.
 
-    The reserve is one row a pair, or room for every twin move: a chunk that needs more than
-    its reserve is planned again with room for every twin, and the next chunks are dispatched
-    with the reserve the last one needed (two compiled shapes at most per number of planned
-    sizes).
+    The reserve is a row for every :data:`RESERVE_PAIRS` pairs, or room for every twin move: a
+    chunk that needs more than its reserve is planned again with room for every twin, and the
+    next chunks are dispatched with the reserve the last one needed (two compiled shapes at
+    most per number of planned sizes).
     """
 
     def __init__(self, options: AnalysisOptions, key, explicit: Directions | None, paths_fn):
@@ -83,7 +89,7 @@ class _Kernel:
 
     def _fitting(self, width: int, needed: int, planned: tuple[int, ...]) -> int:
         per_group = width // self.groups
-        small = per_group * min(1, self.twins)
+        small = max(1, per_group // RESERVE_PAIRS) * min(1, self.twins)
         return small if needed <= small else per_group * len(planned) * self.twins
 
     def dispatch(self, start: Config, goal: Config, index: np.ndarray, width: int,

@@ -22,6 +22,7 @@ import jax
 import jax.numpy as jnp
 import numpy as np
 
+from .._jit import eager_jit
 from ._graph import GraphTrack, as_graph
 from ._wedge import Wedge
 
@@ -53,6 +54,7 @@ def _tables(track: GraphTrack | Wedge) -> tuple[Any, Any, Any]:
     return tails, heads, np.asarray(g.lengths)
 
 
+@eager_jit(static_argnames=("track",))
 def point_vertex(track: GraphTrack | Wedge, edge: Any, position: Any) -> jax.Array:
     """The vertex a point is at (its edge's tail at 0, head at ℓ(e)), or −1 inside an edge.
 
@@ -90,6 +92,7 @@ def vertex_distances(track: GraphTrack | Wedge) -> np.ndarray:
     return d
 
 
+@eager_jit(static_argnames=("track",))
 def track_distance(track: GraphTrack | Wedge, edge_a: Any, position_a: Any, edge_b: Any,
                    position_b: Any) -> jax.Array:
     """The distance along Γ between two points, elementwise: the shortest of the direct way
@@ -122,6 +125,7 @@ def track_distance(track: GraphTrack | Wedge, edge_a: Any, position_a: Any, edge
     return jnp.where(ea == eb, jnp.minimum(jnp.abs(xa - xb), best), best)
 
 
+@eager_jit(static_argnames=("track",))
 def config_track_distance(track: GraphTrack | Wedge, a_edge: Any, a_position: Any,
                           b_edge: Any, b_position: Any) -> jax.Array:
     """The sup metric of Γᵏ: max over robots i of the distance along Γ between robot i of
@@ -155,6 +159,7 @@ def _ends_at(track: GraphTrack | Wedge) -> tuple[np.ndarray, np.ndarray, np.ndar
     return edge, end, np.asarray([len(x) for x in ends], np.int32)
 
 
+@eager_jit(static_argnames=("track",))
 def move_along(track: GraphTrack | Wedge, edge: Any, position: Any, step: Any, choice: Any
                ) -> tuple[jax.Array, jax.Array]:
     """Move points a signed length ``step`` along Γ: forwards (towards the head) for a

@@ -81,18 +81,33 @@ def _restricted_steps(start: Config, goal: Config, step, n: int, planner):
     return restrict(step, kinds, at_v, derived, held), kinds, ties
 
 
-def _moves(start: Config, goal: Config, index, key, deltas, explicit, opts: AnalysisOptions):
+def pair_directions(index, key, *, num_random: int, n_circles: int, mask: tuple[bool, bool],
+                    axis_circles: int, n_robots: int, dtype) -> Directions:
+    """The directions ``(C, D, 2, k)`` of the pairs of a chunk: those of
+    :func:`~wedgejax.analysis._directions.make_directions` drawn from ``fold_in(key, index)``."""
+    keys = jax.vmap(jax.random.fold_in, (None, 0))(key, index)
+    return jax.vmap(functools.partial(make_directions, num_random=num_random,
+                                      n_circles=n_circles, perturb=mask, dtype=dtype,
+                                      axis_circles=axis_circles, n_robots=n_robots))(keys)
+
+
+def _direction_options(opts: AnalysisOptions, dtype) -> dict:
+    """The static arguments of :func:`pair_directions`: what the draw depends on."""
+    return dict(num_random=opts.directions, n_circles=opts.n_circles, mask=opts.mask,
+                axis_circles=opts.axis_circles, n_robots=opts.n_robots, dtype=np.dtype(dtype))
+
+
+def _moves(start: Config, goal: Config, index, key, deltas, explicit, opts: AnalysisOptions,
+           dirs: Directions | None = None):
     """Every moved copy ``(C, nd, D)`` of both endpoints, and which count.
 
     Free moves do not depend on the planner; restricted ones ask it for node points and
-    domains."""
+    domains. ``dirs``: the pairs' directions, if drawn already (:func:`pair_directions`)."""
     planner = opts.resolved_planner
-    dtype, c, n, k = start.angle.dtype, start.shape[0], opts.n_circles, opts.n_robots
+    dtype, c, n = start.angle.dtype, start.shape[0], opts.n_circles
     if explicit is None:
-        keys = jax.vmap(jax.random.fold_in, (None, 0))(key, index)
-        dirs = jax.vmap(functools.partial(make_directions, num_random=opts.directions,
-                                          n_circles=n, perturb=opts.mask, dtype=dtype,
-                                          axis_circles=opts.axis_circles, n_robots=k))(keys)
+        dirs = pair_directions(index, key, **_direction_options(opts, dtype)) if dirs is None \
+            else dirs
     else:
         dirs = jax.tree_util.tree_map(lambda x: jnp.broadcast_to(x, (c, *x.shape[-3:])),
                                       explicit)
@@ -141,8 +156,8 @@ def _pack(fixed_s: Config, fixed_g: Config, twin_s: Config, twin_g: Config, fixe
 
 
 def perturb(start: Config, goal: Config, index, key, deltas, explicit: Directions | None,
-            opts: AnalysisOptions, layout: Layout, planned: Int[Array, " np"] | None = None
-            ) -> Rows:
+            opts: AnalysisOptions, layout: Layout, planned: Int[Array, " np"] | None = None,
+            dirs: Directions | None = None) -> Rows:
     """Stage 1: the pairs to plan — each base pair, then its moved copies at the planned δ.
 
     The C pairs of the chunk form ``layout.groups`` consecutive groups (one per device). A
@@ -152,11 +167,13 @@ def perturb(start: Config, goal: Config, index, key, deltas, explicit: Direction
 
     ``planned``, if given, are the indices of the sizes planned as a traced array (of
     ``len(layout.planned)`` entries, which it replaces): one compilation serves every choice
-    of sizes of the same count.
+    of sizes of the same count. ``dirs``, if given, are the pairs' random directions drawn
+    already (:func:`pair_directions`, a kernel of its own that every variant of this stage
+    shares).
     """
     c, nd, k = start.shape[0], deltas.shape[0], start.angle.shape[-1]
     ps, pg, ok = _moves(start, goal, index, key, deltas.astype(start.angle.dtype),
-                               explicit, opts)
+                        explicit, opts, dirs)
     tw = twins(opts, explicit)
     fixed, twin_moves = np.flatnonzero(tw < 0), np.flatnonzero(tw >= 0)
     twin = tw[twin_moves]
@@ -273,6 +290,10 @@ _align_jit = jit(_align)
 
 # The perturbation stage ran slower with the XLA:CPU options of ``_jit`` (plain jit).
 _perturb_jit = jax.jit(perturb, static_argnames=("opts", "layout"))
+# Drawing the directions compiles slowly (the PRNG's rounds): one kernel for every variant of
+# the perturbation stage (reserve sizes, restricted moves) of the same draw.
+_directions_jit = jax.jit(pair_directions, static_argnames=(
+    "num_random", "n_circles", "mask", "axis_circles", "n_robots", "dtype"))
 _compare_jit = jit(compare, static_argnames=("opts",))
 
 
@@ -289,12 +310,16 @@ def _jitted(paths_fn):
 
 def chunk(start: Config, goal: Config, index, key, deltas, explicit, opts: AnalysisOptions,
           layout: Layout, paths_fn) -> tuple[dict[str, Array], Array]:
-    """The three stages on a chunk ``(C,)``: per-pair measurements (:func:`compare`), and the
-    reserve rows each group needed (above ``layout.reserve``: plan the chunk again with more).
+    """The three stages on a chunk ``(C,)`` (the random directions drawn first, in a kernel of
+    their own): per-pair measurements (:func:`compare`), and the reserve rows each group needed
+    (above ``layout.reserve``: plan the chunk again with more).
     """
     sizes = layout._replace(planned=tuple(range(len(layout.planned))))  # static: the count
+    dirs = None if explicit is not None else _directions_jit(
+        index, key, **_direction_options(opts, start.angle.dtype))
     rows = _perturb_jit(start, goal, index, key, deltas, explicit, opts=_perturb_options(opts),
-                        layout=sizes, planned=jnp.asarray(layout.planned, jnp.int32))
+                        layout=sizes, planned=jnp.asarray(layout.planned, jnp.int32),
+                        dirs=dirs)
     paths = _jitted(paths_fn)(rows.starts, rows.goals)
     if isinstance(paths, Columns):            # exact: cut each row and its base together
         paths = _align_jit(paths, rows.base)

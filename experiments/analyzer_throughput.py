@@ -73,10 +73,12 @@ def stage_times(k: int, repeats: int = 20) -> dict:
     planned = jax.numpy.asarray(smallest, jax.numpy.int32)
     index = jax.numpy.arange(size, dtype=jax.numpy.uint32)
 
-    def perturb():
+    def perturb():                     # as kernel.chunk runs it: the draw, then the moves
+        dirs = kernel._directions_jit(index, key_of(1),
+                                      **kernel._direction_options(opts, start.angle.dtype))
         return kernel._perturb_jit(start, goal, index, key_of(1), deltas, None,
                                    opts=kernel._perturb_options(opts), layout=layout,
-                                   planned=planned)
+                                   planned=planned, dirs=dirs)
 
     rows = perturb()
     plan_fn = kernel._jitted(fn)
